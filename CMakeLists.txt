@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(trackdyn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(TRACKDYN_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TRACKDYN_TOP_LEVEL ON)
+endif()
+option(TRACKDYN_BUILD_TESTS "Build the Catch2 tests" ${TRACKDYN_TOP_LEVEL})
+option(TRACKDYN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${TRACKDYN_TOP_LEVEL})
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TrackdynDeps)
+
+# Warnings as a target property: every trackdyn target links this interface target.
+add_library(trackdyn_warnings INTERFACE)
+target_compile_options(trackdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                   -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+
+# Helper: one static library per source folder, sources globbed so that a new file needs no edit here.
+function(trackdyn_folder_library name folder)
+  file(GLOB _src CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(trackdyn_${name} STATIC ${_src})
+  add_library(trackdyn::${name} ALIAS trackdyn_${name})
+  target_include_directories(trackdyn_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(trackdyn_${name} PRIVATE trackdyn_warnings)
+endfunction()
+
+add_subdirectory(fem)
+add_subdirectory(vehicle)
+add_subdirectory(geometry)
+add_subdirectory(solver)
+add_subdirectory(app)
+
+if(TRACKDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRACKDYN_BUILD_BENCH AND benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

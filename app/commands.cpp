@@ -1,0 +1,104 @@
+#include "app/commands.hpp"
+
+#include "app/case_file.hpp"
+#include "app/schema.hpp"
+
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <sstream>
+
+namespace po = boost::program_options;
+
+namespace trackdyn::app {
+
+namespace {
+const std::vector<Command> g_commands = {
+    {"static", "static response of the track under wheel loads, FE beside Zimmermann", cmd_static},
+    {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
+};
+
+void usage(std::ostream& out) {
+    out << "usage: trackdyn COMMAND [options]\n\ncommands:\n";
+    for (const auto& c : commands()) out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary << "\n";
+    out << "\n`trackdyn COMMAND --help` for a command's options; docs/ for the manual.\n";
+}
+} // namespace
+
+const std::vector<Command>& commands() { return g_commands; }
+
+CaseArgs parse_case_args(const Args& args, const std::string& command) {
+    CaseArgs a;
+    po::options_description opts("options of 'trackdyn " + command + "'");
+    opts.add_options()("help,h", "this help")("out,o", po::value<std::string>(&a.out_dir),
+                                              "write results into this folder")(
+        "set,s", po::value<std::vector<std::string>>(&a.sets),
+        "override a case key, KEY=VALUE (repeatable), e.g. --set pad.stiffness=60kN/mm")(
+        "quiet,q", "no progress on stderr")("case", po::value<std::string>(&a.case_file),
+                                            "case file (.ini)");
+    po::positional_options_description pos;
+    pos.add("case", 1);
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw std::invalid_argument("trackdyn " + command + ": " + e.what());
+    }
+    a.help = vm.count("help") > 0;
+    a.quiet = vm.count("quiet") > 0;
+    if (a.help) {
+        std::ostringstream o;
+        o << "usage: trackdyn " << command << " CASE.ini [--out DIR] [--set KEY=VALUE ...]\n" << opts;
+        throw std::invalid_argument("HELP:" + o.str());
+    }
+    if (a.case_file.empty())
+        throw std::invalid_argument("trackdyn " + command + ": no case file given (usage: trackdyn " +
+                                    command + " CASE.ini [--out DIR] [--set KEY=VALUE])");
+    return a;
+}
+
+int cmd_keys(const Args& args, std::ostream& out, std::ostream&) {
+    const bool md = !args.empty() && args[0] == "--markdown";
+    if (md) {
+        out << schema_markdown();
+        return 0;
+    }
+    for (const auto& k : schema())
+        out << k.key << " [" << (k.unit.empty() ? "-" : k.unit) << "] default "
+            << (k.def.empty() ? "(required)" : k.def) << ": " << k.help << "\n";
+    return 0;
+}
+
+int run_main(const Args& args, std::ostream& out, std::ostream& err) {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        usage(args.empty() ? err : out);
+        return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version") {
+        out << "trackdyn " << TRACKDYN_VERSION << "\n";
+        return 0;
+    }
+    for (const auto& c : commands()) {
+        if (args[0] != c.name) continue;
+        const Args rest(args.begin() + 1, args.end());
+        try {
+            return c.run(rest, out, err);
+        } catch (const std::invalid_argument& e) {
+            const std::string m = e.what();
+            if (m.rfind("HELP:", 0) == 0) {
+                out << m.substr(5);
+                return 0;
+            }
+            err << "trackdyn: error: " << m << "\n";
+            return 2;
+        } catch (const std::exception& e) {
+            err << "trackdyn: error: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    err << "trackdyn: unknown command '" << args[0] << "'\n";
+    usage(err);
+    return 2;
+}
+
+} // namespace trackdyn::app

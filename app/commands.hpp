@@ -1,0 +1,36 @@
+#pragma once
+// The `trackdyn` sub-commands. Each lives in its own app/cmd_*.cpp; main() only dispatches and is
+// the one place that catches errors, prints one message and returns non-zero.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace trackdyn::app {
+
+using Args = std::vector<std::string>;
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const Args& args, std::ostream& out, std::ostream& err);
+};
+
+const std::vector<Command>& commands();
+// The whole program: dispatch, and the one catch of every error. Returns the exit code.
+int run_main(const Args& args, std::ostream& out, std::ostream& err);
+
+// Options every case command takes: CASE, --out DIR, --set KEY=VALUE (repeatable), --help.
+struct CaseArgs {
+    std::string case_file;
+    std::string out_dir; // empty: no files
+    std::vector<std::string> sets;
+    bool help = false;
+    bool quiet = false;
+};
+// Parses them (throws std::invalid_argument on bad options); `usage` is printed with --help.
+CaseArgs parse_case_args(const Args& args, const std::string& command);
+
+int cmd_static(const Args& args, std::ostream& out, std::ostream& err);
+int cmd_keys(const Args& args, std::ostream& out, std::ostream& err);
+
+} // namespace trackdyn::app

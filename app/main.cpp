@@ -1,0 +1,17 @@
+// trackdyn: finite-element railway track dynamics. See README.md and docs/.
+#include "app/commands.hpp"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+    try {
+        return trackdyn::app::run_main(trackdyn::app::Args(argv + 1, argv + argc), std::cout,
+                                       std::cerr);
+    } catch (const std::exception& e) {
+        std::cerr << "trackdyn: error: " << e.what() << "\n";
+        return 1;
+    } catch (...) {
+        std::cerr << "trackdyn: error: unknown failure\n";
+        return 1;
+    }
+}

@@ -1,0 +1,21 @@
+#pragma once
+// Output writers. Nothing below app/ writes files. Every file is written to a temporary name in
+// the same folder and renamed into place, so a reader never sees a half-written file.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace trackdyn::app {
+
+// Creates `dir` (and parents) if needed; throws std::runtime_error naming the folder.
+void ensure_dir(const std::string& dir);
+// Writes `content` to `path` atomically (temporary file + rename).
+void write_atomic(const std::string& path, const std::string& content);
+// summary.json with a trailing newline.
+void write_json(const std::string& path, const nlohmann::json& j);
+
+// Draws a PNG with gnuplot: `body` is the gnuplot script after the terminal and output lines.
+// The picture is drawn to a temporary file and renamed into place. Returns false (and writes
+// nothing) when gnuplot is not installed; throws when gnuplot fails.
+bool plot_png(const std::string& path, const std::string& body);
+
+} // namespace trackdyn::app

@@ -1,0 +1,88 @@
+#include "fem/beam.hpp"
+
+namespace trackdyn::fem {
+
+Mat4 eb_stiffness(double EI, double L) {
+    const double L2 = L * L;
+    Mat4 k;
+    k << 12, 6 * L, -12, 6 * L,        //
+        6 * L, 4 * L2, -6 * L, 2 * L2, //
+        -12, -6 * L, 12, -6 * L,       //
+        6 * L, 2 * L2, -6 * L, 4 * L2;
+    return k * (EI / (L2 * L));
+}
+
+Mat4 eb_mass(double m, double L) {
+    const double L2 = L * L;
+    Mat4 k;
+    k << 156, 22 * L, 54, -13 * L,      //
+        22 * L, 4 * L2, 13 * L, -3 * L2, //
+        54, 13 * L, 156, -22 * L,        //
+        -13 * L, -3 * L2, -22 * L, 4 * L2;
+    return k * (m * L / 420.0);
+}
+
+Mat4 winkler_stiffness(double k, double L) { return eb_mass(k, L); }
+
+double shear_parameter(double EI, double kGA, double L) { return 12.0 * EI / (kGA * L * L); }
+
+Mat4 timoshenko_stiffness(double EI, double kGA, double L) {
+    const double p = shear_parameter(EI, kGA, L);
+    const double L2 = L * L;
+    Mat4 k;
+    k << 12, 6 * L, -12, 6 * L,                    //
+        6 * L, (4 + p) * L2, -6 * L, (2 - p) * L2, //
+        -12, -6 * L, 12, -6 * L,                   //
+        6 * L, (2 - p) * L2, -6 * L, (4 + p) * L2;
+    return k * (EI / ((1 + p) * L2 * L));
+}
+
+Mat4 timoshenko_mass(double m, double rhoI, double EI, double kGA, double L) {
+    const double p = shear_parameter(EI, kGA, L);
+    const double p2 = p * p, L2 = L * L;
+    // Translational inertia.
+    const double t11 = 13.0 / 35 + 7 * p / 10 + p2 / 3;
+    const double t12 = (11.0 / 210 + 11 * p / 120 + p2 / 24) * L;
+    const double t13 = 9.0 / 70 + 3 * p / 10 + p2 / 6;
+    const double t14 = -(13.0 / 420 + 3 * p / 40 + p2 / 24) * L;
+    const double t22 = (1.0 / 105 + p / 60 + p2 / 120) * L2;
+    const double t24 = -(1.0 / 140 + p / 60 + p2 / 120) * L2;
+    Mat4 t;
+    t << t11, t12, t13, t14,  //
+        t12, t22, -t14, t24,  //
+        t13, -t14, t11, -t12, //
+        t14, t24, -t12, t22;
+    // Rotary inertia.
+    const double r12 = (1.0 / 10 - p / 2) * L;
+    const double r22 = (2.0 / 15 + p / 6 + p2 / 3) * L2;
+    const double r24 = (-1.0 / 30 - p / 6 + p2 / 6) * L2;
+    Mat4 r;
+    r << 6.0 / 5, r12, -6.0 / 5, r12, //
+        r12, r22, -r12, r24,          //
+        -6.0 / 5, -r12, 6.0 / 5, -r12, //
+        r12, r24, -r12, r22;
+    const double d = (1 + p) * (1 + p);
+    return t * (m * L / d) + r * (rhoI / (d * L));
+}
+
+Vec4 shape_w(double xi, double L, double phi) {
+    const double x2 = xi * xi, x3 = x2 * xi, s = 1.0 / (1.0 + phi);
+    Vec4 n;
+    n << s * (2 * x3 - 3 * x2 - phi * xi + 1 + phi),          //
+        s * L * (x3 - (2 + phi / 2) * x2 + (1 + phi / 2) * xi), //
+        s * (-2 * x3 + 3 * x2 + phi * xi),                     //
+        s * L * (x3 - (1 - phi / 2) * x2 - (phi / 2) * xi);
+    return n;
+}
+
+Vec4 shape_w_dx(double xi, double L, double phi) {
+    const double x2 = xi * xi, s = 1.0 / (1.0 + phi);
+    Vec4 n;
+    n << s * (6 * x2 - 6 * xi - phi) / L,          //
+        s * (3 * x2 - 2 * (2 + phi / 2) * xi + (1 + phi / 2)), //
+        s * (-6 * x2 + 6 * xi + phi) / L,                     //
+        s * (3 * x2 - 2 * (1 - phi / 2) * xi - (phi / 2));
+    return n;
+}
+
+} // namespace trackdyn::fem

@@ -1,0 +1,55 @@
+#pragma once
+// Closed forms of the beam on elastic foundation (Winkler / Zimmermann / Hetenyi) and the seed
+// paper's static formulas (Giannakos 2022, eqs. 2b, 4a, 5, 5-1). SI units; w and loads positive
+// downward; M positive sagging (tension in the rail foot). See docs/theory.md.
+#include <vector>
+
+namespace trackdyn::fem {
+
+// Hetenyi's functions of u = beta |x| >= 0.
+double hetenyi_eta(double u);   // e^-u (cos u + sin u)
+double hetenyi_mu(double u);    // e^-u (cos u - sin u)
+double hetenyi_theta(double u); // e^-u cos u
+
+struct AxleLoad {
+    double x; // position [m]
+    double P; // load [N], positive downward
+};
+
+// Zimmermann's continuous-support model of a discretely supported rail: supports of stiffness
+// k_d [N/m] at spacing a [m] smeared into a foundation modulus k = k_d / a [N/m^2].
+class Zimmermann {
+public:
+    Zimmermann(double EI, double k_d, double a);
+    double k() const { return k_; }       // foundation modulus [N/m^2]
+    double beta() const { return beta_; } // [1/m]
+    double EI() const { return EI_; }
+    double spacing() const { return a_; }
+    // Responses at x to a set of loads (superposition).
+    double deflection(double x, const std::vector<AxleLoad>& loads) const; // [m]
+    double moment(double x, const std::vector<AxleLoad>& loads) const;     // [N m], sagging +
+    double shear(double x, const std::vector<AxleLoad>& loads) const;      // [N], dM/dx
+    double seat_reaction(double x, const std::vector<AxleLoad>& loads) const {
+        return k_d_ * deflection(x, loads);
+    }
+    // Single load P at x = 0.
+    double w0(double P) const { return P * beta_ / (2 * k_); }
+    double M0(double P) const { return P / (4 * beta_); }
+    double track_stiffness() const { return 2 * k_ / beta_; } // P / w0 [N/m]
+    double seat_share() const { return a_ * beta_ / 2; }      // R0 / P [-]
+
+private:
+    double EI_, k_d_, a_, k_, beta_;
+};
+
+// Seed eq. (4a): share of the wheel load taken by one sleeper, A = R/Q.
+double sleeper_load_share(double EI, double rho, double l);
+// h_TRACK = 2 sqrt2 (EJ rho^3 / l^3)^(1/4) [N/m]: the track stiffness under a wheel.
+double h_track(double EI, double rho, double l);
+// Seed eq. (5-1): semi-static wheel load increment from cant deficiency alpha [m], centre of
+// gravity height h_cg [m], distance of the wheel contact points e [m].
+double cant_deficiency_load(double Q_wheel, double alpha, double h_cg, double e);
+// Seed eq. (2b): static + semi-static sleeper reaction.
+double sleeper_reaction_2b(double Q_wheel, double Q_alpha, double share);
+
+} // namespace trackdyn::fem

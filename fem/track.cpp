@@ -1,0 +1,198 @@
+#include "fem/track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace trackdyn::fem {
+
+double series(std::initializer_list<double> k) {
+    double c = 0;
+    for (double ki : k)
+        if (ki != rigid) c += 1.0 / ki;
+    return c == 0 ? rigid : 1.0 / c;
+}
+
+namespace {
+// Kelvin-Voigt elements (k_i, c_i) in series, replaced by one Kelvin-Voigt element that has the
+// same complex stiffness to first order in frequency: 1/K = sum 1/(k_i + i w c_i) gives
+// k = (sum 1/k_i)^-1 and c = k^2 sum c_i / k_i^2. Exact statically, and exact at every frequency
+// when all c_i / k_i are equal. A rigid layer adds nothing.
+struct Kelvin {
+    double k, c;
+};
+Kelvin kelvin_series(std::initializer_list<Kelvin> parts) {
+    double flex = 0, damp = 0;
+    for (const auto& p : parts) {
+        if (p.k == rigid) continue;
+        flex += 1.0 / p.k;
+        damp += p.c / (p.k * p.k);
+    }
+    if (flex == 0) return {rigid, 0};
+    const double k = 1.0 / flex;
+    return {k, k * k * damp};
+}
+} // namespace
+
+double SupportStack::upper_c() const {
+    return kelvin_series({{rail_k, 0}, {pad_k, pad_c}}).c;
+}
+double SupportStack::lower_k() const {
+    if (has_ballast_node()) return series({sleeper_k, ballast_k});
+    return series({sleeper_k, ballast_k, subgrade_k});
+}
+double SupportStack::lower_c() const {
+    if (has_ballast_node()) return kelvin_series({{sleeper_k, 0}, {ballast_k, ballast_c}}).c;
+    return kelvin_series({{sleeper_k, 0}, {ballast_k, ballast_c}, {subgrade_k, subgrade_c}}).c;
+}
+
+TrackModel::TrackModel(TrackSpec spec) : spec_(std::move(spec)) {
+    const auto& s = spec_;
+    if (s.sleepers < 2) throw std::invalid_argument("track needs at least 2 sleepers");
+    if (s.elements_per_bay < 1) throw std::invalid_argument("elements_per_bay must be >= 1");
+    if (!(s.spacing > 0)) throw std::invalid_argument("sleeper spacing must be > 0");
+    if (!(s.rail.E > 0 && s.rail.I > 0 && s.rail.mass >= 0))
+        throw std::invalid_argument("rail E and I must be > 0");
+    if (!s.continuous() && static_cast<int>(s.supports.size()) != s.sleepers)
+        throw std::invalid_argument("one support stack per sleeper is required");
+    if (s.rail.timoshenko && !(s.rail.kGA() > 0))
+        throw std::invalid_argument("Timoshenko rail needs kappa G A > 0");
+
+    nnode_ = (s.sleepers - 1) * s.elements_per_bay + 1;
+    le_ = s.spacing / s.elements_per_bay;
+    phi_ = s.rail.timoshenko ? shear_parameter(s.rail.EI(), s.rail.kGA(), le_) : 0.0;
+
+    node_dof_.resize(nnode_);
+    sleeper_dof_.assign(s.sleepers, -1);
+    ballast_dof_.assign(s.sleepers, -1);
+    int next = 0;
+    for (int n = 0; n < nnode_; ++n) {
+        node_dof_[n] = next;
+        next += 2;
+        if (!s.continuous() && n % s.elements_per_bay == 0) {
+            const int j = n / s.elements_per_bay;
+            sleeper_dof_[j] = next++;
+            if (s.supports[j].has_ballast_node()) ballast_dof_[j] = next++;
+        }
+    }
+    ndof_ = next;
+}
+
+RailPoint TrackModel::locate(double x) const {
+    const double L = spec_.length();
+    const double tol = 1e-12 * L;
+    if (!(x >= -tol && x <= L + tol))
+        throw std::out_of_range("x = " + std::to_string(x) + " m is off the rail [0, " +
+                                std::to_string(L) + "] m");
+    const double s = std::clamp(x, 0.0, L) / le_;
+    int e = static_cast<int>(std::floor(s));
+    if (e >= elements()) e = elements() - 1;
+    return {e, s - e};
+}
+
+Mat4 TrackModel::rail_stiffness() const {
+    const auto& r = spec_.rail;
+    return r.timoshenko ? timoshenko_stiffness(r.EI(), r.kGA(), le_) : eb_stiffness(r.EI(), le_);
+}
+
+Mat4 TrackModel::rail_mass() const {
+    const auto& r = spec_.rail;
+    if (!r.timoshenko) return eb_mass(r.mass, le_);
+    const double rhoI = r.mass * r.I / r.A;
+    return timoshenko_mass(r.mass, rhoI, r.EI(), r.kGA(), le_);
+}
+
+void TrackModel::assemble(const Inserter& add) const {
+    const auto& s = spec_;
+    const Mat4 ke = rail_stiffness();
+    const Mat4 me = rail_mass();
+    const Mat4 ce = s.rail.rayleigh_mass * me + s.rail.rayleigh_stiff * ke;
+    const bool rail_damped = s.rail.rayleigh_mass != 0 || s.rail.rayleigh_stiff != 0;
+    Mat4 kf = Mat4::Zero(), cf = Mat4::Zero();
+    if (s.continuous()) {
+        kf = winkler_stiffness(s.continuous_k, le_);
+        cf = winkler_stiffness(s.continuous_c, le_);
+    }
+    for (int e = 0; e < elements(); ++e) {
+        const auto d = element_dofs(e);
+        add(Matrix::K, d, ke + kf);
+        add(Matrix::M, d, me);
+        if (rail_damped || s.continuous_c != 0) add(Matrix::C, d, ce + cf);
+    }
+    if (s.continuous()) return;
+
+    // A two-node Kelvin element between DOFs a and b (b < 0: ground).
+    auto link = [&](int a, int b, double k, double c) {
+        Eigen::Matrix2d unit;
+        unit << 1, -1, -1, 1;
+        if (b < 0) {
+            const int one[1] = {a};
+            add(Matrix::K, one, Eigen::Matrix<double, 1, 1>(k));
+            if (c != 0) add(Matrix::C, one, Eigen::Matrix<double, 1, 1>(c));
+            return;
+        }
+        const int two[2] = {a, b};
+        add(Matrix::K, two, k * unit);
+        if (c != 0) add(Matrix::C, two, c * unit);
+    };
+    for (int j = 0; j < s.sleepers; ++j) {
+        const auto& st = s.supports[j];
+        const int r = w_dof(sleeper_node(j)), sl = sleeper_dof_[j], b = ballast_dof_[j];
+        link(r, sl, st.upper_k(), st.upper_c());
+        const int one[1] = {sl};
+        add(Matrix::M, one, Eigen::Matrix<double, 1, 1>(st.sleeper_m));
+        link(sl, b, st.lower_k(), st.lower_c());
+        if (b >= 0) {
+            const int oneb[1] = {b};
+            add(Matrix::M, oneb, Eigen::Matrix<double, 1, 1>(st.ballast_m));
+            link(b, -1, st.subgrade_k, st.subgrade_c);
+            const int nb = j + 1 < s.sleepers ? ballast_dof_[j + 1] : -1;
+            if (nb >= 0 && (st.shear_k != 0 || st.shear_c != 0))
+                link(b, nb, st.shear_k, st.shear_c);
+        }
+    }
+}
+
+SparseSystem assemble_sparse(const TrackModel& model) {
+    std::vector<Eigen::Triplet<double>> t[3];
+    model.assemble([&](Matrix which, std::span<const int> dofs,
+                       const Eigen::Ref<const Eigen::MatrixXd>& block) {
+        auto& list = t[static_cast<int>(which)];
+        for (std::size_t i = 0; i < dofs.size(); ++i)
+            for (std::size_t j = 0; j < dofs.size(); ++j)
+                if (block(i, j) != 0) list.emplace_back(dofs[i], dofs[j], block(i, j));
+    });
+    SparseSystem sys;
+    const int n = model.dofs();
+    Eigen::SparseMatrix<double>* mats[3] = {&sys.M, &sys.C, &sys.K};
+    for (int w = 0; w < 3; ++w) {
+        mats[w]->resize(n, n);
+        mats[w]->setFromTriplets(t[w].begin(), t[w].end());
+        mats[w]->makeCompressed();
+    }
+    return sys;
+}
+
+SupportForces support_forces(const TrackModel& model, int sleeper, const Eigen::VectorXd& u,
+                             const Eigen::VectorXd* v) {
+    const auto& st = model.spec().supports.at(sleeper);
+    const int r = model.w_dof(model.sleeper_node(sleeper));
+    const int sl = model.sleeper_dof(sleeper), b = model.ballast_dof(sleeper);
+    auto rel = [](const Eigen::VectorXd& x, int a, int c) { return x[a] - (c >= 0 ? x[c] : 0.0); };
+    SupportForces f;
+    f.pad = st.upper_k() * rel(u, r, sl);
+    f.ballast = st.lower_k() * rel(u, sl, b);
+    if (v) {
+        f.pad += st.upper_c() * rel(*v, r, sl);
+        f.ballast += st.lower_c() * rel(*v, sl, b);
+    }
+    if (b >= 0) {
+        f.subgrade = st.subgrade_k * u[b] + (v ? st.subgrade_c * (*v)[b] : 0.0);
+    } else {
+        f.subgrade = f.ballast;
+    }
+    return f;
+}
+
+} // namespace trackdyn::fem

@@ -1,0 +1,145 @@
+#pragma once
+// The finite-element track: a rail on discrete sleeper support stacks (or on a continuous Winkler
+// foundation, for verification), with natural along-track DOF numbering.
+//
+// Units: SI throughout. Coordinates: x [m] along the track from the first sleeper (x = 0), w [m]
+// positive downward. Forces positive downward on the rail; a spring force is positive in
+// compression. See docs/conventions.md.
+#include "fem/beam.hpp"
+
+#include <Eigen/SparseCore>
+#include <array>
+#include <functional>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace trackdyn::fem {
+
+inline constexpr double rigid = std::numeric_limits<double>::infinity();
+
+// Springs in series: 1/k = sum 1/k_i; an infinite k_i (rigid) adds nothing (seed eq. 5).
+double series(std::initializer_list<double> k);
+
+struct Rail {
+    double E = 210e9;           // Young's modulus [Pa]
+    double I = 3.055e-5;        // second moment of area [m^4]
+    double A = 7.686e-3;        // cross-section area [m^2]
+    double mass = 60.34;        // mass per length [kg/m]
+    double G = 81e9;            // shear modulus [Pa]
+    double kappa = 0.4;         // shear coefficient [-] (vertical bending of a rail: about 0.4)
+    double W_foot = 3.77e-4;    // section modulus to the foot [m^3]
+    bool timoshenko = false;    // Euler-Bernoulli when false
+    double rayleigh_mass = 0;   // rail damping C = a M + b K: a [1/s]
+    double rayleigh_stiff = 0;  // b [s]
+    double EI() const { return E * I; }
+    double kGA() const { return kappa * G * A; }
+};
+
+// One rail seat's support, top to bottom. Per rail seat (half a sleeper), SI.
+struct SupportStack {
+    double rail_k = rigid;    // the rail's own compliance at the seat, in series with the pad [N/m]
+    double pad_k = 60e6;      // rail pad stiffness [N/m]
+    double pad_c = 50e3;      // rail pad damping [N s/m]
+    double sleeper_m = 145;   // sleeper mass per rail seat [kg]
+    double sleeper_k = rigid; // sleeper's own compliance, in series with the ballast [N/m]
+    double ballast_k = 120e6; // [N/m]
+    double ballast_c = 60e3;  // [N s/m]
+    double ballast_m = 0;     // ballast mass [kg]; 0: no ballast node, ballast and subgrade lumped
+    double shear_k = 0;       // ballast shear coupling to the next ballast mass [N/m]
+    double shear_c = 0;       // [N s/m]
+    double subgrade_k = rigid; // [N/m]; rigid: the ballast stands on a rigid base
+    double subgrade_c = 0;    // [N s/m]
+
+    // Upper Kelvin element (rail seat -> sleeper): rail compliance and pad in series.
+    double upper_k() const { return series({rail_k, pad_k}); }
+    double upper_c() const;
+    bool has_ballast_node() const { return ballast_m > 0 && subgrade_k != rigid; }
+    // Lower Kelvin element (sleeper -> ballast node, or -> ground when there is none).
+    double lower_k() const;
+    double lower_c() const;
+    // Static stiffness of the whole stack per rail seat, rho_total of seed eq. (5) [N/m].
+    double total_k() const { return series({rail_k, pad_k, sleeper_k, ballast_k, subgrade_k}); }
+};
+
+struct TrackSpec {
+    Rail rail;
+    double spacing = 0.6;       // sleeper spacing [m]
+    int sleepers = 101;         // number of sleepers; the rail runs from the first to the last
+    int elements_per_bay = 4;   // rail elements between two sleepers
+    std::vector<SupportStack> supports; // one per sleeper (size == sleepers)
+    // Continuous (smeared) foundation instead of discrete sleepers: modulus [N/m^2] and damping
+    // [N s/m^2]. Used when continuous_k > 0; then `supports` is ignored.
+    double continuous_k = 0;
+    double continuous_c = 0;
+
+    bool continuous() const { return continuous_k > 0; }
+    double length() const { return spacing * (sleepers - 1); }
+};
+
+enum class Matrix { M, C, K };
+
+// Where a point on the rail lies: element index and parametric position xi in [0, 1].
+struct RailPoint {
+    int element;
+    double xi;
+};
+
+class TrackModel {
+public:
+    explicit TrackModel(TrackSpec spec); // throws std::invalid_argument on inconsistent input
+
+    const TrackSpec& spec() const { return spec_; }
+    int dofs() const { return ndof_; }
+    int rail_nodes() const { return nnode_; }
+    int elements() const { return nnode_ - 1; }
+    double element_length() const { return le_; }
+    double node_x(int node) const { return node * le_; }
+    double sleeper_x(int s) const { return s * spec_.spacing; }
+    int sleeper_node(int s) const { return s * spec_.elements_per_bay; }
+
+    int w_dof(int node) const { return node_dof_[node]; }
+    int theta_dof(int node) const { return node_dof_[node] + 1; }
+    int sleeper_dof(int s) const { return sleeper_dof_[s]; } // -1 for a continuous foundation
+    int ballast_dof(int s) const { return ballast_dof_[s]; } // -1 when the stack has no ballast node
+    std::array<int, 4> element_dofs(int e) const {
+        return {w_dof(e), theta_dof(e), w_dof(e + 1), theta_dof(e + 1)};
+    }
+    double shear_phi() const { return phi_; } // element shear parameter (0 for Euler-Bernoulli)
+
+    // Locates x [m] on the rail; throws std::out_of_range when x is off the rail.
+    RailPoint locate(double x) const;
+    // Displacement shape vector at a rail point (the load interface of the wheel).
+    Vec4 shape(const RailPoint& p) const { return shape_w(p.xi, le_, phi_); }
+
+    // Element matrices (rail only) in element DOF order.
+    Mat4 rail_stiffness() const;
+    Mat4 rail_mass() const;
+
+    // Hands every element block to `add(which, dofs, block)`: the storage is the caller's.
+    using Inserter =
+        std::function<void(Matrix, std::span<const int>, const Eigen::Ref<const Eigen::MatrixXd>&)>;
+    void assemble(const Inserter& add) const;
+
+private:
+    TrackSpec spec_;
+    int nnode_ = 0, ndof_ = 0;
+    double le_ = 0, phi_ = 0;
+    std::vector<int> node_dof_, sleeper_dof_, ballast_dof_;
+};
+
+struct SparseSystem {
+    Eigen::SparseMatrix<double> M, C, K;
+};
+SparseSystem assemble_sparse(const TrackModel& model);
+
+// Spring forces of one support stack given the DOF vector (and velocities, for dashpots).
+struct SupportForces {
+    double pad = 0;      // rail seat load, positive in compression [N]
+    double ballast = 0;  // force from sleeper into the layer below, positive in compression [N]
+    double subgrade = 0; // force into the subgrade (equals ballast without a ballast node) [N]
+};
+SupportForces support_forces(const TrackModel& model, int sleeper, const Eigen::VectorXd& u,
+                             const Eigen::VectorXd* v = nullptr);
+
+} // namespace trackdyn::fem

@@ -1,0 +1,1 @@
+// Filled by later issues; a static library needs one source file.

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages trackdyn needs, and only those that are missing.
+# Idempotent and quiet when everything is present. Needs root (or sudo) when it has work to do.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libeigen3-dev          # dense/sparse linear algebra
+  libsuitesparse-dev     # KLU for IDA, CHOLMOD
+  libsundials-dev        # IDA (6.4)
+  libboost-program-options-dev  # case files and command line
+  nlohmann-json3-dev     # summary.json writer/reader
+  catch2                 # tests (2.13)
+  libbenchmark-dev       # bench/ (Google Benchmark)
+  gnuplot-nox            # plots (PNG/SVG)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
