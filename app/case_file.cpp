@@ -90,6 +90,20 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
                              const std::vector<std::string>& sets) {
     CaseValues cv;
     cv.file_ = name;
+    cv.read(text, name, 0);
+    for (const auto& s : sets) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos)
+            throw CaseError("--set '" + s +
+                            "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
+        cv.set(trim(s.substr(0, eq)), trim(s.substr(eq + 1)), "--set " + s);
+    }
+    cv.check_required();
+    return cv;
+}
+
+void CaseValues::read(const std::string& text, const std::string& name, int depth) {
+    if (depth > 8) throw CaseError(name + ": includes nested more than 8 deep (a cycle?)");
     const auto lines = key_lines(text);
     std::map<std::string, int> used_line;
     std::istringstream in(text);
@@ -100,6 +114,7 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
     } catch (const po::error& e) {
         throw CaseError(name + ": " + e.what());
     }
+    std::map<std::string, int> own; // keys given in this file
     for (const auto& opt : parsed.options) {
         const std::string& key = opt.string_key;
         // The n-th occurrence of a key is the n-th line with that key.
@@ -108,26 +123,33 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
         for (auto it = range.first; it != range.second; ++it)
             if (seen-- == 0) line = it->second;
         const std::string origin = name + ":" + std::to_string(line);
+        const std::string value = strip_comment(opt.value.empty() ? "" : opt.value.front());
+        if (key == "include") {
+            const auto slash = name.find_last_of('/');
+            const std::string path =
+                (!value.empty() && value[0] == '/') || slash == std::string::npos
+                    ? value
+                    : name.substr(0, slash + 1) + value;
+            std::ifstream f(path);
+            if (!f)
+                throw CaseError(origin + ": include = '" + value + "': cannot open '" + path + "'");
+            std::stringstream ss;
+            ss << f.rdbuf();
+            read(ss.str(), path, depth + 1);
+            continue;
+        }
         const KeySpec* spec = find_key(key);
         if (!spec)
             throw CaseError(origin + ": unknown key '" + key + "'; did you mean '" +
                             nearest_key(key) + "'?");
-        const std::string value = strip_comment(opt.value.empty() ? "" : opt.value.front());
-        auto& list = cv.entries_[key];
-        if (!list.empty() && spec->kind != Kind::Repeated)
+        auto& list = entries_[key];
+        if (own[key]++ > 0 && spec->kind != Kind::Repeated)
             throw CaseError(origin + ": key '" + key + "' is given twice (first at " +
-                            list.front().origin + ")");
+                            list.back().origin + ")");
+        if (spec->kind != Kind::Repeated) list.clear(); // overrides an included value
         list.push_back({value, origin});
-        cv.validate_entry(*spec, list.back());
+        validate_entry(*spec, list.back());
     }
-    for (const auto& s : sets) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos)
-            throw CaseError("--set '" + s + "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
-        cv.set(trim(s.substr(0, eq)), trim(s.substr(eq + 1)), "--set " + s);
-    }
-    cv.check_required();
-    return cv;
 }
 
 void CaseValues::set(const std::string& key, const std::string& value, const std::string& origin) {
@@ -154,7 +176,8 @@ void CaseValues::validate_entry(const KeySpec& spec, const Entry& e) const {
         case Kind::List: {
             const auto items = split_list(e.text);
             if (items.empty() || (items.size() == 1 && items[0].empty()))
-                throw std::invalid_argument("expected a comma-separated list of " + describe(spec.dim));
+                throw std::invalid_argument("expected a comma-separated list of " +
+                                            describe(spec.dim));
             for (const auto& it : items) parse_number(spec, it);
             break;
         }
@@ -205,7 +228,9 @@ const Entry* CaseValues::entry(const std::string& key) const {
     return it == entries_.end() || it->second.empty() ? nullptr : &it->second.back();
 }
 
-bool CaseValues::is_set(const std::string& key) const { return entry(key) != nullptr; }
+bool CaseValues::is_set(const std::string& key) const {
+    return entry(key) != nullptr;
+}
 
 std::string CaseValues::origin(const std::string& key) const {
     const Entry* e = entry(key);

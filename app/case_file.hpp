@@ -54,6 +54,9 @@ public:
     void set(const std::string& key, const std::string& value, const std::string& origin);
 
 private:
+    // Reads `text` into this object; `include = FILE` lines are read first (relative to `name`),
+    // and keys given here override the included ones.
+    void read(const std::string& text, const std::string& name, int depth);
     void validate_entry(const KeySpec& spec, const Entry& e) const;
     void check_required() const;
     const Entry* entry(const std::string& key) const;

@@ -5,9 +5,15 @@
 
 namespace trackdyn::fem {
 
-double hetenyi_eta(double u) { return std::exp(-u) * (std::cos(u) + std::sin(u)); }
-double hetenyi_mu(double u) { return std::exp(-u) * (std::cos(u) - std::sin(u)); }
-double hetenyi_theta(double u) { return std::exp(-u) * std::cos(u); }
+double hetenyi_eta(double u) {
+    return std::exp(-u) * (std::cos(u) + std::sin(u));
+}
+double hetenyi_mu(double u) {
+    return std::exp(-u) * (std::cos(u) - std::sin(u));
+}
+double hetenyi_theta(double u) {
+    return std::exp(-u) * std::cos(u);
+}
 
 Zimmermann::Zimmermann(double EI, double k_d, double a) : EI_(EI), k_d_(k_d), a_(a) {
     if (!(EI > 0 && k_d > 0 && a > 0))
@@ -18,7 +24,8 @@ Zimmermann::Zimmermann(double EI, double k_d, double a) : EI_(EI), k_d_(k_d), a_
 
 double Zimmermann::deflection(double x, const std::vector<AxleLoad>& loads) const {
     double w = 0;
-    for (const auto& l : loads) w += l.P * beta_ / (2 * k_) * hetenyi_eta(beta_ * std::abs(x - l.x));
+    for (const auto& l : loads)
+        w += l.P * beta_ / (2 * k_) * hetenyi_eta(beta_ * std::abs(x - l.x));
     return w;
 }
 

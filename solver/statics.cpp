@@ -37,7 +37,8 @@ fem::Vec4 StaticSolution::end_forces(int e) const {
     for (int i = 0; i < 4; ++i) ue[i] = u_[d[i]];
     fem::Mat4 ke = model_->rail_stiffness();
     const auto& spec = model_->spec();
-    if (spec.continuous()) ke += fem::winkler_stiffness(spec.continuous_k, model_->element_length());
+    if (spec.continuous())
+        ke += fem::winkler_stiffness(spec.continuous_k, model_->element_length());
     fem::Vec4 q = ke * ue;
     for (const auto& l : loads_) {
         const auto p = model_->locate(l.x);
@@ -57,8 +58,8 @@ constexpr double g[4] = {-0.8611363115940526, -0.3399810435848563, 0.33998104358
 constexpr double wg[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                           0.3478548451374538};
 Section section_forces(const fem::TrackModel& model, const Eigen::VectorXd& u,
-                              const std::vector<fem::AxleLoad>& loads, const fem::Vec4& q, int e,
-                              double s) {
+                       const std::vector<fem::AxleLoad>& loads, const fem::Vec4& q, int e,
+                       double s) {
     const double x0 = model.node_x(e);
     double M = q[1] - q[0] * s, V = -q[0];
     for (const auto& l : loads) {
@@ -104,8 +105,7 @@ double StaticSolution::shear(double x) const {
 
 StaticSolution solve_static(const fem::TrackModel& model, const std::vector<fem::AxleLoad>& loads) {
     const auto sys = fem::assemble_sparse(model);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower,
-                          Eigen::NaturalOrdering<int>>
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
         ldlt(sys.K);
     if (ldlt.info() != Eigen::Success)
         throw std::runtime_error("static solve: the stiffness matrix could not be factorised");

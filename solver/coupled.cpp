@@ -1,0 +1,138 @@
+#include "solver/coupled.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace trackdyn::solver {
+
+CoupledModel::CoupledModel(const fem::TrackModel& track, vehicle::Vehicle veh,
+                           vehicle::ContactLaw law, geometry::Irregularity irr, double speed,
+                           double x_start)
+    : track_(&track), sys_(fem::assemble_sparse(track)), veh_(std::move(veh)), law_(law),
+      irr_(std::move(irr)), speed_(speed), x_start_(x_start) {}
+
+CoupledModel::Shape CoupledModel::shape(int w, double t) const {
+    const auto p = track_->locate(wheel_x(w, t));
+    return {track_->element_dofs(p.element), track_->shape(p)};
+}
+
+State static_equilibrium(const CoupledModel& m, double t) {
+    const int n = m.track().dofs(), nv = m.vehicle().dofs, W = m.wheels();
+    const auto& veh = m.vehicle();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+        ldlt(m.system().K);
+    if (ldlt.info() != Eigen::Success)
+        throw std::runtime_error("static equilibrium: the track stiffness matrix is singular");
+
+    // Track flexibility at the wheels: s_w = K^-1 N_w, G_wk = N_w^T s_k.
+    std::vector<CoupledModel::Shape> sh;
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, W);
+    for (int w = 0; w < W; ++w) {
+        sh.push_back(m.shape(w, t));
+        for (int i = 0; i < 4; ++i) N(sh[w].dofs[i], w) += sh[w].n[i];
+    }
+    const Eigen::MatrixXd S = ldlt.solve(N);
+    const Eigen::MatrixXd G = N.transpose() * S;
+    Eigen::VectorXd r(W);
+    for (int w = 0; w < W; ++w) r[w] = m.irregularity().at(m.wheel_x(w, t));
+
+    // Unknowns: vehicle DOFs y (nv) and contact forces of the DOF wheels.
+    // R1 = Kv y + E F - g = 0;  R2_w = F_w - h(y_dof(w) - sum_k G_wk F_k - r_w) = 0.
+    Eigen::VectorXd F = vehicle::static_wheel_loads(veh);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(nv);
+    {
+        // Initial guess: the vehicle's bodies settle on the wheels' static penetration.
+        Eigen::VectorXd base = G * F + r;
+        double mean = 0;
+        int cnt = 0;
+        for (int w = 0; w < W; ++w)
+            if (!m.is_force(w)) {
+                y[veh.wheels[w].dof] = base[w] + vehicle::contact_penetration(m.law(), F[w]);
+                mean += y[veh.wheels[w].dof];
+                ++cnt;
+            }
+        if (cnt) {
+            mean /= cnt;
+            for (int i = 0; i < nv; ++i) {
+                bool wheel = false;
+                for (const auto& wh : veh.wheels) wheel = wheel || wh.dof == i;
+                if (!wheel) y[i] = veh.dof_names[i].find("pitch") != std::string::npos ? 0.0 : mean;
+            }
+            // Sprung bodies: solve the free DOFs with the wheels fixed at their guess.
+            std::vector<int> fr;
+            for (int i = 0; i < nv; ++i) {
+                bool wheel = false;
+                for (const auto& wh : veh.wheels) wheel = wheel || wh.dof == i;
+                if (!wheel) fr.push_back(i);
+            }
+            if (!fr.empty()) {
+                const int nf = static_cast<int>(fr.size());
+                Eigen::MatrixXd Kff(nf, nf);
+                Eigen::VectorXd rhs(nf);
+                for (int i = 0; i < nf; ++i) {
+                    rhs[i] = veh.gravity[fr[i]];
+                    for (int j = 0; j < nv; ++j) {
+                        bool isf = false;
+                        for (int k = 0; k < nf; ++k) isf = isf || fr[k] == j;
+                        if (!isf) rhs[i] -= veh.K(fr[i], j) * y[j];
+                    }
+                    for (int j = 0; j < nf; ++j) Kff(i, j) = veh.K(fr[i], fr[j]);
+                }
+                const Eigen::VectorXd yf = Kff.fullPivLu().solve(rhs);
+                for (int i = 0; i < nf; ++i) y[fr[i]] = yf[i];
+            }
+        }
+    }
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(nv, W);
+    for (int w = 0; w < W; ++w)
+        if (!m.is_force(w)) E(veh.wheels[w].dof, w) = 1;
+
+    const double scale = std::max(1.0, F.cwiseAbs().maxCoeff());
+    bool converged = nv == 0;
+    for (int it = 0; it < 100 && !converged; ++it) {
+        Eigen::VectorXd R(nv + W);
+        Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nv + W, nv + W);
+        R.head(nv) = veh.K * y + E * F - veh.gravity;
+        J.topLeftCorner(nv, nv) = veh.K;
+        J.topRightCorner(nv, W) = E;
+        const Eigen::VectorXd GF = G * F;
+        for (int w = 0; w < W; ++w) {
+            J(nv + w, nv + w) = 1;
+            if (m.is_force(w)) {
+                R[nv + w] = 0;
+                continue;
+            }
+            const double d = y[veh.wheels[w].dof] - GF[w] - r[w];
+            const auto h = vehicle::contact(m.law(), d);
+            R[nv + w] = F[w] - h.force;
+            J(nv + w, veh.wheels[w].dof) -= h.slope;
+            for (int k = 0; k < W; ++k)
+                if (!m.is_force(k)) J(nv + w, nv + k) += h.slope * G(w, k);
+        }
+        const Eigen::VectorXd dx = J.fullPivLu().solve(-R);
+        y += dx.head(nv);
+        F += dx.tail(W);
+        converged = R.tail(W).cwiseAbs().maxCoeff() < 1e-9 * scale &&
+                    dx.tail(W).cwiseAbs().maxCoeff() < 1e-9 * scale;
+    }
+    if (!converged)
+        throw std::runtime_error(
+            "static equilibrium of vehicle and track did not converge at t = " + std::to_string(t) +
+            " s");
+    State s;
+    s.t = t;
+    s.u = S * F;
+    s.v = s.a = Eigen::VectorXd::Zero(n);
+    s.y = y;
+    s.yv = s.ya = Eigen::VectorXd::Zero(nv);
+    s.F = F;
+    s.delta = Eigen::VectorXd::Zero(W);
+    for (int w = 0; w < W; ++w)
+        if (!m.is_force(w)) s.delta[w] = y[veh.wheels[w].dof] - m.rail_under(sh[w], s.u) - r[w];
+    return s;
+}
+
+} // namespace trackdyn::solver

@@ -1,0 +1,69 @@
+#pragma once
+// The coupled vehicle-track system that both integrators (Newmark/HHT and IDA) see.
+//
+//   track:   M u'' + C u' + K u = sum_w F_w N_w(x_w(t))          (N_w: Hermite shape vector)
+//   vehicle: Mv y'' + Cv y' + Kv y = g - E F
+//   contact: F_w = h(delta_w),  delta_w = y_{dof(w)} - N_w(x_w)^T u - r(x_w)
+// with x_w(t) = x_start + offset_w + V t, r the irregularity (positive down), h the contact law.
+// Moving-force wheels have no DOF and a constant F_w. Everything positive downward.
+#include "fem/track.hpp"
+#include "geometry/defects.hpp"
+#include "vehicle/contact.hpp"
+#include "vehicle/vehicle.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace trackdyn::solver {
+
+class CoupledModel {
+public:
+    CoupledModel(const fem::TrackModel& track, vehicle::Vehicle veh, vehicle::ContactLaw law,
+                 geometry::Irregularity irr, double speed, double x_start);
+
+    const fem::TrackModel& track() const { return *track_; }
+    const fem::SparseSystem& system() const { return sys_; }
+    const vehicle::Vehicle& vehicle() const { return veh_; }
+    const vehicle::ContactLaw& law() const { return law_; }
+    const geometry::Irregularity& irregularity() const { return irr_; }
+    double speed() const { return speed_; }
+    int wheels() const { return static_cast<int>(veh_.wheels.size()); }
+    bool is_force(int w) const { return veh_.wheels[w].dof < 0; }
+    double wheel_x(int w, double t) const { return x_start_ + veh_.wheels[w].offset + speed_ * t; }
+
+    // Contact shape: the 4 rail DOFs under wheel w at time t and the shape vector.
+    struct Shape {
+        std::array<int, 4> dofs;
+        fem::Vec4 n;
+    };
+    Shape shape(int w, double t) const;
+    double rail_under(const Shape& s, const Eigen::VectorXd& u) const {
+        double v = 0;
+        for (int i = 0; i < 4; ++i) v += s.n[i] * u[s.dofs[i]];
+        return v;
+    }
+
+private:
+    const fem::TrackModel* track_;
+    fem::SparseSystem sys_;
+    vehicle::Vehicle veh_;
+    vehicle::ContactLaw law_;
+    geometry::Irregularity irr_;
+    double speed_, x_start_;
+};
+
+struct State {
+    double t = 0;
+    Eigen::VectorXd u, v, a;   // track
+    Eigen::VectorXd y, yv, ya; // vehicle
+    Eigen::VectorXd F;         // contact force of each wheel [N]
+    Eigen::VectorXd delta;     // penetration of each wheel [m] (0 for moving forces)
+};
+
+// Static equilibrium of vehicle and track at time t (no inertia, no damping), by Newton on the
+// vehicle DOFs and contact forces with the track condensed to its flexibility at the wheels.
+// Throws std::runtime_error when it does not converge (e.g. a wheel would hang in the air).
+State static_equilibrium(const CoupledModel& m, double t = 0);
+
+} // namespace trackdyn::solver
