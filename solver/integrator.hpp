@@ -3,15 +3,30 @@
 #include "solver/coupled.hpp"
 
 #include <map>
+#include <stdexcept>
 #include <string>
 
 namespace trackdyn::solver {
+
+// A run that cannot go on (a non-finite or exploding state, a Newton failure): the message names
+// the time, the step and the quantity.
+class DivergenceError : public std::runtime_error {
+public:
+    DivergenceError(const std::string& what, double t, long step)
+        : std::runtime_error(what), t_(t), step_(step) {}
+    double t() const { return t_; }
+    long step() const { return step_; }
+
+private:
+    double t_;
+    long step_;
+};
 
 class Integrator {
 public:
     virtual ~Integrator() = default;
     virtual void start(const State& s) = 0; // from a consistent state (static equilibrium)
-    // Advances the state by one output step dt; throws DivergenceError (solver/newmark.hpp) with
+    // Advances the state by one output step dt; throws DivergenceError with
     // the time, step and quantity when the run cannot go on.
     virtual void step() = 0;
     virtual const State& state() const = 0;

@@ -23,20 +23,6 @@ struct NewmarkOptions {
     static NewmarkOptions hht(double dt, double alpha);
 };
 
-// A run that cannot go on (a non-finite or exploding state, a Newton failure): the message names
-// the time, the step and the quantity.
-class DivergenceError : public std::runtime_error {
-public:
-    DivergenceError(const std::string& what, double t, long step)
-        : std::runtime_error(what), t_(t), step_(step) {}
-    double t() const { return t_; }
-    long step() const { return step_; }
-
-private:
-    double t_;
-    long step_;
-};
-
 class Newmark : public Integrator {
 public:
     Newmark(const CoupledModel& model, const NewmarkOptions& opt);
