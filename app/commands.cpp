@@ -14,6 +14,8 @@ namespace trackdyn::app {
 namespace {
 const std::vector<Command> g_commands = {
     {"static", "static response of the track under wheel loads, FE beside Zimmermann", cmd_static},
+    {"run", "a vehicle running over the track: dynamic contact, sleeper and ballast loads",
+     cmd_run},
     {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
 };
 

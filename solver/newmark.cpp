@@ -15,17 +15,10 @@ NewmarkOptions NewmarkOptions::hht(double dt, double alpha) {
     return o;
 }
 
-Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt) : m_(&model), o_(opt) {
-    if (!(o_.dt > 0)) throw std::invalid_argument("Newmark: dt must be > 0");
-    if (o_.alpha < -1.0 / 3 - 1e-12 || o_.alpha > 0)
-        throw std::invalid_argument("HHT alpha must lie in [-1/3, 0]");
-    const double dt = o_.dt, g = o_.gamma, b = o_.beta, al = o_.alpha;
-    a0_ = 1 / (b * dt * dt);
-    a1_ = g / (b * dt);
-    a2_ = 1 / (b * dt);
-    a3_ = 1 / (2 * b) - 1;
-    b1_ = 1 - g / b;
-    b2_ = dt * (1 - g / (2 * b));
+Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
+    : m_(&model), o_(opt), k_(opt.dt, opt.gamma, opt.beta, opt.alpha) {
+    const double al = o_.alpha;
+    const double a0_ = k_.c0, a1_ = k_.c1;
     const auto& sys = model.system();
     const Eigen::SparseMatrix<double> A = a0_ * sys.M + (1 + al) * (a1_ * sys.C + sys.K);
     track_.compute(A);
@@ -60,6 +53,7 @@ void Newmark::step() {
     const auto& sys = m_->system();
     const auto& veh = m_->vehicle();
     const double al = o_.alpha, t1 = s_.t + o_.dt;
+    const double a0_ = k_.c0, a1_ = k_.c1, a2_ = k_.c2, a3_ = k_.c3, b1_ = k_.b1, b2_ = k_.b2;
     const int W = m_->wheels(), nv = veh.dofs;
 
     // Track right-hand side without the contact forces at n+1.

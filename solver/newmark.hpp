@@ -6,6 +6,7 @@
 // u = x0 + (1 + alpha) sum F_w z_w. No re-assembly, no refactorisation.
 #include "solver/coupled.hpp"
 #include "solver/integrator.hpp"
+#include "solver/newmark_scheme.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <stdexcept>
@@ -39,7 +40,7 @@ public:
 private:
     const CoupledModel* m_;
     NewmarkOptions o_;
-    double a0_, a1_, a2_, a3_, b1_, b2_;
+    NewmarkCoefficients k_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
         track_;
     Eigen::MatrixXd vehicle_inv_; // A_v^-1

@@ -1,0 +1,570 @@
+#include "app/dynamic_run.hpp"
+
+#include "app/build_track.hpp"
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "fem/closed_forms.hpp"
+#include "solver/newmark.hpp"
+#include "solver/statics.hpp"
+#if __has_include("solver/ida.hpp")
+#include "solver/ida.hpp"
+#define TRACKDYN_HAVE_IDA 1
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+namespace trackdyn::app {
+
+namespace {
+double need(const CaseValues& cv, const std::string& key, const std::string& why) {
+    auto v = cv.number_opt(key);
+    if (!v) throw CaseError(cv.file() + ": key '" + key + "' is required " + why);
+    return *v;
+}
+} // namespace
+
+vehicle::Vehicle build_vehicle(const CaseValues& cv) {
+    using namespace vehicle;
+    const std::string model = cv.text("vehicle.model");
+    const std::string why = "for vehicle.model = " + model;
+    Vehicle one;
+    if (model == "force") {
+        one = moving_force(need(cv, "vehicle.wheel_load", why));
+    } else if (model == "unsprung") {
+        const double P = need(cv, "vehicle.wheel_load", why);
+        const double mu = need(cv, "vehicle.unsprung_mass", why);
+        if (P < mu * g0)
+            throw CaseError(cv.where("vehicle.wheel_load") +
+                            "the wheel load is smaller than the "
+                            "unsprung mass's own weight (" +
+                            std::to_string(mu * g0) + " N)");
+        one = unsprung_mass(mu, P - mu * g0);
+    } else if (model == "quarter") {
+        one = quarter_car(
+            need(cv, "vehicle.unsprung_mass", why), need(cv, "vehicle.sprung_mass", why),
+            need(cv, "vehicle.primary_stiffness", why), cv.number("vehicle.primary_damping"));
+    } else {
+        HalfCar h;
+        h.m_body = need(cv, "vehicle.body_mass", why);
+        h.I_body = need(cv, "vehicle.body_pitch_inertia", why);
+        h.m_bogie = need(cv, "vehicle.bogie_mass", why);
+        h.I_bogie = need(cv, "vehicle.bogie_pitch_inertia", why);
+        h.m_wheel = need(cv, "vehicle.unsprung_mass", why);
+        h.k1 = need(cv, "vehicle.primary_stiffness", why);
+        h.c1 = cv.number("vehicle.primary_damping");
+        h.k2 = need(cv, "vehicle.secondary_stiffness", why);
+        h.c2 = cv.number("vehicle.secondary_damping");
+        h.bogie_distance = need(cv, "vehicle.bogie_distance", why);
+        h.wheelbase = need(cv, "vehicle.wheelbase", why);
+        if (h.wheelbase >= h.bogie_distance)
+            throw CaseError(cv.where("vehicle.wheelbase") + "the bogie wheelbase must be shorter "
+                                                            "than the bogie distance");
+        one = half_car(h);
+    }
+    const int count = static_cast<int>(*cv.integer_opt("vehicle.count"));
+    if (count == 1) return one;
+    std::vector<Vehicle> cars(count, one);
+    std::vector<double> gaps(count - 1, cv.number("vehicle.gap"));
+    return train(cars, gaps);
+}
+
+RunSetup setup_run(const CaseValues& cv) {
+    RunSetup s;
+    s.veh = build_vehicle(cv);
+    s.speed = need(cv, "vehicle.speed", "for a dynamic run");
+    s.static_loads = vehicle::static_wheel_loads(s.veh);
+    const double P0 = s.static_loads.maxCoeff();
+    s.law.C_H = cv.number("contact.hertz_constant");
+    if (cv.text("contact.law") == "linear") {
+        s.law.kind = vehicle::ContactLaw::Kind::Linear;
+        s.law.k_lin = cv.number_opt("contact.linear_stiffness")
+                          .value_or(vehicle::hertz_linear_stiffness(s.law.C_H, P0));
+    }
+
+    // The defect (positions from the centre sleeper until the track exists).
+    const std::string type = cv.text("defect.type");
+    const double pos = cv.number("defect.position");
+    double dlen = 0;
+    if (type == "cosine") dlen = cv.number("defect.wavelength");
+    if (type == "corrugation") dlen = cv.number("defect.length");
+    double d0 = pos, d1 = pos + dlen;
+    if (type == "joint") {
+        d0 = pos - cv.number("defect.ramp");
+        d1 = pos + cv.number("defect.ramp");
+    }
+    const double Lv = s.veh.length();
+    const double start = d0 - cv.number("run.before");      // front wheel at t = 0
+    const double finish = d1 + cv.number("run.after") + Lv; // front wheel at the end
+    const double reach = std::max(std::abs(start - Lv), std::abs(finish));
+    s.track = build_track(cv, reach);
+    const auto& t = s.track;
+    const double xc = centre_x(t), L = t.length();
+    s.x_start = xc + start;
+    s.defect_start = xc + d0;
+    s.defect_end = xc + d1;
+    s.t_end = (finish - start) / s.speed;
+
+    // The vehicle must stay 2 pi / beta from the track ends.
+    const double beta = nominal_beta(cv);
+    const double decay = 2 * std::numbers::pi / beta;
+    const double lo = s.x_start - Lv, hi = xc + finish;
+    if (lo < decay || hi > L - decay) {
+        std::ostringstream m;
+        m << cv.where("track.sleepers") << "the track (" << L
+          << " m) is too short for the run: the "
+          << "wheels travel from " << lo - xc << " to " << hi - xc
+          << " m from the centre sleeper (vehicle length " << Lv << " m) and must stay " << decay
+          << " m (2 pi / beta) from the ends; use more sleepers or auto";
+        throw CaseError(m.str());
+    }
+
+    if (type == "cosine")
+        s.irr.dips.push_back({xc + pos, cv.number("defect.wavelength"), cv.number("defect.depth")});
+    if (type == "corrugation")
+        s.irr.corrugations.push_back({xc + pos, cv.number("defect.length"),
+                                      cv.number("defect.wavelength"),
+                                      cv.number("defect.amplitude")});
+    if (type == "joint")
+        s.irr.joints.push_back({xc + pos, cv.number("defect.angle"), cv.number("defect.ramp")});
+
+    // Critical speed of the track (beam on Winkler with the rail and sleeper masses smeared).
+    const auto nominal = build_support(cv);
+    const double k = nominal.total_k() / t.spacing;
+    const double mbar = t.rail.mass + nominal.sleeper_m / t.spacing;
+    const double vcr = std::pow(4 * k * t.rail.EI() / (mbar * mbar), 0.25);
+    if (s.speed >= vcr) {
+        std::ostringstream m;
+        m << cv.where("vehicle.speed") << "the speed is at or above the track's critical speed "
+          << vcr << " m/s (" << vcr * 3.6 << " km/h) = (4 k EI / m^2)^(1/4); the model does not "
+          << "hold there";
+        throw CaseError(m.str());
+    }
+    if (s.speed > 0.7 * vcr)
+        s.warnings.push_back("speed is " + std::to_string(s.speed / vcr) +
+                             " of the critical speed; expect strong track resonance");
+
+    // Time step: the contact resonance of the lightest unsprung mass on the Hertz spring, and the
+    // rail's pinned-pinned mode; the load should also not skip elements.
+    double mu = 1e300;
+    for (const auto& w : s.veh.wheels)
+        if (w.dof >= 0) mu = std::min(mu, s.veh.M(w.dof, w.dof));
+    const double kH = s.law.kind == vehicle::ContactLaw::Kind::Linear
+                          ? s.law.k_lin
+                          : vehicle::hertz_linear_stiffness(s.law.C_H, P0);
+    // The contact spring works against the wheel and the rail mass under it (about a bay).
+    const double f_contact = mu < 1e299 ? std::sqrt(kH * (1 / mu + 1 / (t.rail.mass * t.spacing))) /
+                                              (2 * std::numbers::pi)
+                                        : 0;
+    const double f_pp =
+        std::numbers::pi / (2 * t.spacing * t.spacing) * std::sqrt(t.rail.EI() / t.rail.mass);
+    const double f_max = std::max(f_contact, f_pp);
+    const double le = t.spacing / t.elements_per_bay;
+    const double dt_auto = std::min(1 / (20 * f_max), le / (4 * s.speed));
+    s.dt = cv.number_opt("solver.dt").value_or(dt_auto);
+    if (f_contact > 0 && s.dt > 1 / (4 * f_contact)) {
+        std::ostringstream m;
+        m << cv.where("solver.dt") << "the time step is too large: the contact resonance is at "
+          << f_contact << " Hz, so dt must be below 1/(4 f) = " << 1 / (4 * f_contact)
+          << " s (auto gives " << dt_auto << " s)";
+        throw CaseError(m.str());
+    }
+    if (s.dt > 1 / (10 * f_max))
+        s.warnings.push_back("dt = " + std::to_string(s.dt) + " s resolves " +
+                             std::to_string(f_max) +
+                             " Hz (contact / pinned-pinned) with fewer than 10 steps per period");
+    const double lmin = s.irr.shortest_wavelength();
+    if (le > lmin / 8)
+        s.warnings.push_back("element length " + std::to_string(le) +
+                             " m is more than 1/8 of the "
+                             "shortest defect wavelength " +
+                             std::to_string(lmin) + " m; raise track.elements_per_bay");
+    s.method = cv.text("solver.method");
+    return s;
+}
+
+namespace {
+
+// Rail moment at x from the element's dynamic end forces (K u + C v + M a minus the wheel loads
+// inside the element), then statics within the element.
+double rail_moment(const fem::TrackModel& tm, const fem::Mat4& ke, const fem::Mat4& me,
+                   const fem::Mat4& ce, const solver::State& s, double x,
+                   const std::vector<std::pair<double, double>>& loads) {
+    const auto p = tm.locate(x);
+    const auto d = tm.element_dofs(p.element);
+    fem::Vec4 u, v, a;
+    for (int i = 0; i < 4; ++i) u[i] = s.u[d[i]], v[i] = s.v[d[i]], a[i] = s.a[d[i]];
+    fem::Vec4 q = ke * u + me * a + ce * v;
+    const double x0 = tm.node_x(p.element), sx = p.xi * tm.element_length();
+    double M = 0;
+    for (const auto& [xl, P] : loads) {
+        const auto pl = tm.locate(xl);
+        if (pl.element != p.element) continue;
+        q -= P * tm.shape(pl);
+        if (xl - x0 < sx) M -= P * (sx - (xl - x0));
+    }
+    return M + q[1] - q[0] * sx;
+}
+
+double rail_w(const fem::TrackModel& tm, const Eigen::VectorXd& u, double x) {
+    const auto p = tm.locate(x);
+    const auto d = tm.element_dofs(p.element);
+    const auto n = tm.shape(p);
+    double w = 0;
+    for (int i = 0; i < 4; ++i) w += n[i] * u[d[i]];
+    return w;
+}
+
+} // namespace
+
+RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
+    RunResult r;
+    r.setup = setup_run(cv);
+    auto& s = r.setup;
+    const fem::TrackModel tm(s.track);
+    r.dofs = tm.dofs();
+    const solver::CoupledModel model(tm, s.veh, s.law, s.irr, s.speed, s.x_start);
+    const int W = model.wheels();
+    const double xc = centre_x(s.track);
+    const double area = cv.number("sleeper.bearing_area");
+
+    // Static reference: the static wheel loads standing with the first wheel over the centre
+    // sleeper.
+    {
+        std::vector<fem::AxleLoad> loads;
+        for (int w = 0; w < W; ++w) {
+            const double x = xc + s.veh.wheels[w].offset;
+            if (x >= 0) loads.push_back({x, s.static_loads[w]});
+        }
+        const auto st = solver::solve_static(tm, loads);
+        for (int j = 0; j < s.track.sleepers; ++j)
+            r.seat_static_max = std::max(r.seat_static_max, st.support(j).pad);
+    }
+
+    std::unique_ptr<solver::Integrator> integ;
+    if (s.method == "ida") {
+#ifdef TRACKDYN_HAVE_IDA
+        solver::IdaOptions o;
+        o.dt_out = s.dt;
+        o.rtol = cv.number("solver.rtol");
+        o.atol = cv.number("solver.atol");
+        integ = std::make_unique<solver::Ida>(model, o);
+#else
+        throw CaseError(cv.where("solver.method") + "this build has no IDA integrator");
+#endif
+    } else {
+        solver::NewmarkOptions o;
+        if (s.method == "hht") {
+            o = solver::NewmarkOptions::hht(s.dt, cv.number("solver.alpha"));
+        } else {
+            o.dt = s.dt;
+            o.gamma = cv.number("solver.gamma");
+            o.beta = cv.number("solver.beta");
+        }
+        integ = std::make_unique<solver::Newmark>(model, o);
+    }
+    const solver::State s0 = solver::static_equilibrium(model, 0);
+    integ->start(s0);
+
+    // Output columns.
+    const auto sections = cv.list("output.sections");
+    std::vector<int> out_sl;
+    for (double v : cv.list("output.sleepers")) {
+        const int j = centre_sleeper(s.track) + static_cast<int>(std::lround(v));
+        if (j < 0 || j >= s.track.sleepers)
+            throw CaseError(cv.where("output.sleepers") + "sleeper " + std::to_string(v) +
+                            " is off the track");
+        out_sl.push_back(j);
+    }
+    for (double x : sections)
+        if (xc + x < 0 || xc + x > s.track.length())
+            throw CaseError(cv.where("output.sections") + "section " + std::to_string(x) +
+                            " m is off the track");
+    r.columns = {"t_s", "x_front_m"};
+    for (const auto& w : s.veh.wheels) {
+        r.columns.push_back("F_" + w.name + "_N");
+        r.columns.push_back("z_" + w.name + "_m");
+        r.columns.push_back("a_" + w.name + "_m_s2");
+    }
+    for (double x : sections) {
+        std::ostringstream n;
+        n << x;
+        r.columns.push_back("w_x" + n.str() + "_m");
+        r.columns.push_back("M_x" + n.str() + "_Nm");
+    }
+    for (int j : out_sl) {
+        const std::string n = std::to_string(j - centre_sleeper(s.track));
+        r.columns.push_back("pad_s" + n + "_N");
+        r.columns.push_back("ballast_s" + n + "_N");
+    }
+    std::vector<int> body_dofs;
+    for (int i = 0; i < s.veh.dofs; ++i) {
+        bool wheel = false;
+        for (const auto& w : s.veh.wheels) wheel = wheel || w.dof == i;
+        if (!wheel) {
+            body_dofs.push_back(i);
+            r.columns.push_back("acc_" + s.veh.dof_names[i]);
+        }
+    }
+
+    const fem::Mat4 ke = tm.rail_stiffness(), me = tm.rail_mass();
+    const fem::Mat4 ce = s.track.rail.rayleigh_mass * me + s.track.rail.rayleigh_stiff * ke;
+    r.envelope.assign(s.track.sleepers, {});
+    r.F_max.assign(W, -1e300);
+    r.F_min.assign(W, 1e300);
+    std::vector<double> loss_start(W, -1);
+    const long every = *cv.integer_opt("output.every");
+    const long nsteps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
+
+    auto record = [&](const solver::State& st, long k) {
+        std::vector<std::pair<double, double>> loads;
+        for (int w = 0; w < W; ++w) {
+            loads.emplace_back(model.wheel_x(w, st.t), st.F[w]);
+            r.F_max[w] = std::max(r.F_max[w], st.F[w]);
+            r.F_min[w] = std::min(r.F_min[w], st.F[w]);
+            const bool lost = !model.is_force(w) && st.F[w] <= 0;
+            if (lost && loss_start[w] < 0) loss_start[w] = st.t;
+            if (!lost && loss_start[w] >= 0) {
+                r.losses.push_back(
+                    {w, s.x_start + s.veh.wheels[w].offset + s.speed * loss_start[w] - xc,
+                     model.wheel_x(w, st.t) - xc, st.t - loss_start[w]});
+                loss_start[w] = -1;
+            }
+        }
+        for (int j = 0; j < s.track.sleepers; ++j) {
+            const auto f = fem::support_forces(tm, j, st.u, &st.v);
+            auto& e = r.envelope[j];
+            e.pad_max = std::max(e.pad_max, f.pad);
+            e.pad_min = std::min(e.pad_min, f.pad);
+            e.bal_max = std::max(e.bal_max, f.ballast);
+            e.bal_min = std::min(e.bal_min, f.ballast);
+            const double w = st.u[tm.w_dof(tm.sleeper_node(j))];
+            e.w_max = std::max(e.w_max, w);
+            e.w_min = std::min(e.w_min, w);
+            const double M =
+                rail_moment(tm, ke, me, ce, st,
+                            std::min(tm.sleeper_x(j), s.track.length() * (1 - 1e-12)), loads);
+            e.M_max = std::max(e.M_max, M);
+            e.M_min = std::min(e.M_min, M);
+        }
+        if (k % every != 0) return;
+        std::vector<double> row{st.t, model.wheel_x(0, st.t) - xc};
+        for (int w = 0; w < W; ++w) {
+            const int dof = s.veh.wheels[w].dof;
+            row.push_back(st.F[w]);
+            row.push_back(dof >= 0 ? st.y[dof] : rail_w(tm, st.u, model.wheel_x(w, st.t)));
+            row.push_back(dof >= 0 ? st.ya[dof] : 0.0);
+        }
+        for (double x : sections) {
+            row.push_back(rail_w(tm, st.u, xc + x));
+            row.push_back(rail_moment(tm, ke, me, ce, st,
+                                      std::min(xc + x, s.track.length() * (1 - 1e-12)), loads));
+        }
+        for (int j : out_sl) {
+            const auto f = fem::support_forces(tm, j, st.u, &st.v);
+            row.push_back(f.pad);
+            row.push_back(f.ballast);
+        }
+        for (int i : body_dofs) row.push_back(st.ya[i]);
+        r.series.push_back(std::move(row));
+    };
+
+    record(integ->state(), 0);
+    auto t0 = std::chrono::steady_clock::now(), last = t0;
+    try {
+        for (long k = 1; k <= nsteps; ++k) {
+            integ->step();
+            record(integ->state(), k);
+            ++r.steps;
+            if (progress) {
+                auto now = std::chrono::steady_clock::now();
+                if (now - last > std::chrono::seconds(1) || k == nsteps) {
+                    last = now;
+                    const double done = static_cast<double>(k) / static_cast<double>(nsteps);
+                    const double el = std::chrono::duration<double>(now - t0).count();
+                    char buf[160];
+                    std::snprintf(buf, sizeof buf,
+                                  "\rtrackdyn run: t = %.4f / %.4f s (%3.0f %%), %.0f s left  ",
+                                  integ->state().t, s.t_end, 100 * done, el / done * (1 - done));
+                    *progress << buf << std::flush;
+                }
+            }
+        }
+    } catch (const solver::DivergenceError& e) {
+        r.partial = true;
+        r.failure = e.what();
+    }
+    if (progress) *progress << "\n";
+    for (int w = 0; w < W; ++w)
+        if (loss_start[w] >= 0)
+            r.losses.push_back(
+                {w, s.x_start + s.veh.wheels[w].offset + s.speed * loss_start[w] - xc,
+                 model.wheel_x(w, integ->state().t) - xc, integ->state().t - loss_start[w]});
+    r.statistics = integ->statistics();
+    (void)area;
+    return r;
+}
+
+nlohmann::json run_summary(const RunResult& r, const CaseValues& cv) {
+    const auto& s = r.setup;
+    const double area = cv.number("sleeper.bearing_area");
+    double fmax = -1e300, fmin = 1e300, inc = -1e300, seat = 0, bal = 0, wmax = 0, Mmax = 0;
+    for (std::size_t w = 0; w < r.F_max.size(); ++w) {
+        fmax = std::max(fmax, r.F_max[w]);
+        fmin = std::min(fmin, r.F_min[w]);
+        inc = std::max(inc, r.F_max[w] / s.static_loads[w] - 1);
+    }
+    for (const auto& e : r.envelope) {
+        seat = std::max(seat, e.pad_max);
+        bal = std::max(bal, e.bal_max);
+        wmax = std::max(wmax, e.w_max);
+        Mmax = std::max(Mmax, e.M_max);
+    }
+    nlohmann::json j;
+    j["command"] = "run";
+    j["case"] = cv.file();
+    j["version"] = TRACKDYN_VERSION;
+    j["method"] = s.method;
+    j["partial"] = r.partial;
+    if (r.partial) j["failure"] = r.failure;
+    j["steps"] = r.steps;
+    j["dt_s"] = s.dt;
+    j["t_end_s"] = s.t_end;
+    j["speed_m_per_s"] = s.speed;
+    j["dofs"] = r.dofs;
+    j["sleepers"] = s.track.sleepers;
+    j["wheels"] = static_cast<int>(r.F_max.size());
+    j["static_wheel_loads_N"] =
+        std::vector<double>(s.static_loads.data(), s.static_loads.data() + s.static_loads.size());
+    j["contact_force_max_N"] = fmax;
+    j["contact_force_min_N"] = fmin;
+    j["dynamic_increment"] = inc;
+    if (cv.text("defect.type") == "cosine" && cv.number("defect.depth") > 0)
+        j["dynamic_increment_per_mm"] = inc / (cv.number("defect.depth") * 1e3);
+    j["sleeper_reaction_max_N"] = seat;
+    j["sleeper_reaction_static_N"] = r.seat_static_max;
+    j["ballast_force_max_N"] = bal;
+    j["ballast_pressure_max_Pa"] = bal / area;
+    j["rail_deflection_max_m"] = wmax;
+    j["rail_moment_max_Nm"] = Mmax;
+    j["foot_stress_max_Pa"] = Mmax / s.track.rail.W_foot;
+    j["contact_lost"] = !r.losses.empty();
+    nlohmann::json losses = nlohmann::json::array();
+    for (const auto& l : r.losses)
+        losses.push_back({{"wheel", s.veh.wheels[l.wheel].name},
+                          {"x_start_m", l.x_start},
+                          {"x_end_m", l.x_end},
+                          {"duration_s", l.duration}});
+    j["contact_losses"] = losses;
+    j["statistics"] = r.statistics;
+    j["warnings"] = s.warnings;
+    return j;
+}
+
+void print_run(const RunResult& r, const CaseValues& cv, std::ostream& out) {
+    const auto j = run_summary(r, cv);
+    const auto& s = r.setup;
+    char buf[256];
+    out << "trackdyn run: " << cv.file() << "\n";
+    for (const auto& w : s.warnings) out << "warning: " << w << "\n";
+    std::snprintf(
+        buf, sizeof buf,
+        "track: %d sleepers (%.1f m), %d DOF; vehicle: %s, %zu wheel(s), %.2f m/s (%.1f km/h)\n"
+        "method: %s, dt = %.3g s, %ld steps to t = %.4f s\n\n",
+        s.track.sleepers, s.track.length(), r.dofs, cv.text("vehicle.model").c_str(),
+        s.veh.wheels.size(), s.speed, s.speed * 3.6, s.method.c_str(), s.dt, r.steps, s.t_end);
+    out << buf;
+    if (r.partial) out << "PARTIAL RESULT: " << r.failure << "\n\n";
+    auto line = [&](const char* name, double v, double scale, const char* unit) {
+        std::snprintf(buf, sizeof buf, "%-34s %12.4f %s\n", name, v * scale, unit);
+        out << buf;
+    };
+    line("static wheel load (first wheel)", s.static_loads[0], 1e-3, "kN");
+    line("max contact force", j["contact_force_max_N"], 1e-3, "kN");
+    line("min contact force", j["contact_force_min_N"], 1e-3, "kN");
+    line("dynamic increment (max F/P0 - 1)", j["dynamic_increment"], 100, "%");
+    if (j.contains("dynamic_increment_per_mm")) {
+        line("dynamic increment per mm of defect", j["dynamic_increment_per_mm"], 100, "% per mm");
+        out << "  (seed paper, single mass: 9.24 % per mm printed; 8.4 % from its eq. 35b, see "
+               "NOTES.md)\n";
+    }
+    line("max rail-seat load", j["sleeper_reaction_max_N"], 1e-3, "kN");
+    line("static rail-seat load", j["sleeper_reaction_static_N"], 1e-3, "kN");
+    line("max ballast pressure", j["ballast_pressure_max_Pa"], 1e-3, "kPa");
+    line("max rail deflection", j["rail_deflection_max_m"], 1e3, "mm");
+    line("max rail moment (at sleepers)", j["rail_moment_max_Nm"], 1e-3, "kN m");
+    out << "contact lost: " << (r.losses.empty() ? "no" : "yes") << "\n";
+    for (const auto& l : r.losses) {
+        std::snprintf(buf, sizeof buf, "  %s: from x = %.3f m to %.3f m, %.3f ms\n",
+                      s.veh.wheels[l.wheel].name.c_str(), l.x_start, l.x_end, l.duration * 1e3);
+        out << buf;
+    }
+    out << "solver statistics:";
+    for (const auto& [k, v] : r.statistics) out << " " << k << " = " << v;
+    out << "\n";
+}
+
+void write_run(const RunResult& r, const CaseValues& cv, const std::string& dir) {
+    ensure_dir(dir);
+    std::ostringstream ts, env, used;
+    ts << std::setprecision(10);
+    for (std::size_t i = 0; i < r.columns.size(); ++i) ts << (i ? "," : "") << r.columns[i];
+    ts << "\n";
+    for (const auto& row : r.series) {
+        for (std::size_t i = 0; i < row.size(); ++i) ts << (i ? "," : "") << row[i];
+        ts << "\n";
+    }
+    const double area = cv.number("sleeper.bearing_area");
+    const auto& t = r.setup.track;
+    env << std::setprecision(10)
+        << "sleeper,x_m,pad_max_N,pad_min_N,ballast_max_N,ballast_min_N,ballast_pressure_max_Pa,"
+           "w_max_m,w_min_m,M_max_Nm,M_min_Nm,foot_stress_max_Pa\n";
+    const int c = centre_sleeper(t);
+    for (int j = 0; j < t.sleepers; ++j) {
+        const auto& e = r.envelope[j];
+        env << j - c << "," << (j - c) * t.spacing << "," << e.pad_max << "," << e.pad_min << ","
+            << e.bal_max << "," << e.bal_min << "," << e.bal_max / area << "," << e.w_max << ","
+            << e.w_min << "," << e.M_max << "," << e.M_min << "," << e.M_max / t.rail.W_foot
+            << "\n";
+    }
+    cv.write_used(used);
+    const std::string mark = r.partial ? "PARTIAL_" : "";
+    write_atomic(dir + "/" + mark + "timeseries.csv", ts.str());
+    write_atomic(dir + "/" + mark + "envelope.csv", env.str());
+    write_atomic(dir + "/case_used.ini", used.str());
+    write_json(dir + "/" + (r.partial ? "PARTIAL_summary.json" : "summary.json"),
+               run_summary(r, cv));
+    std::ostringstream gp;
+    gp << "set datafile separator ','\nset grid\nset key top right\n"
+       << "set xlabel 'front wheel position from the centre sleeper [m]'\n"
+       << "set ylabel 'contact force [kN]'\nset title 'Wheel-rail contact force'\n"
+       << "plot '" << dir << "/" << mark
+       << "timeseries.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'wheel 1'\n";
+    plot_png(dir + "/contact_force.png", gp.str());
+}
+
+int cmd_run(const Args& args, std::ostream& out, std::ostream& err) {
+    const CaseArgs a = parse_case_args(args, "run");
+    const CaseValues cv = CaseValues::load(a.case_file, a.sets);
+    const RunResult r = run_dynamic(cv, a.quiet ? nullptr : &err);
+    print_run(r, cv, out);
+    if (!a.out_dir.empty()) {
+        write_run(r, cv, a.out_dir);
+        out << "\nwritten: " << a.out_dir
+            << "/{summary.json, timeseries.csv, envelope.csv, case_used.ini, contact_force.png}\n";
+    }
+    if (r.partial) {
+        err << "trackdyn: error: " << r.failure
+            << (a.out_dir.empty() ? "" : " (partial results written, marked PARTIAL_)") << "\n";
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace trackdyn::app

@@ -1,0 +1,62 @@
+#pragma once
+// `trackdyn run`: a vehicle over the track at speed, integrated in time.
+#include "app/case_file.hpp"
+#include "fem/track.hpp"
+#include "geometry/defects.hpp"
+#include "vehicle/contact.hpp"
+#include "vehicle/vehicle.hpp"
+
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace trackdyn::app {
+
+vehicle::Vehicle build_vehicle(const CaseValues& cv);
+
+struct RunSetup {
+    fem::TrackSpec track;
+    vehicle::Vehicle veh;
+    vehicle::ContactLaw law;
+    geometry::Irregularity irr;
+    Eigen::VectorXd static_loads; // per wheel [N]
+    double speed = 0, x_start = 0, t_end = 0, dt = 0;
+    double defect_start = 0, defect_end = 0; // track x [m]
+    std::string method;
+    std::vector<std::string> warnings;
+};
+// Validates the case for a dynamic run and derives everything (track length, run length, time
+// step); throws CaseError with the key, value and what was expected.
+RunSetup setup_run(const CaseValues& cv);
+
+struct ContactLoss {
+    int wheel;
+    double x_start, x_end, duration;
+};
+
+struct RunResult {
+    RunSetup setup;
+    int dofs = 0;
+    long steps = 0;
+    std::map<std::string, long> statistics;
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> series; // rows of the time series
+    struct Env {
+        double pad_max = -1e300, pad_min = 1e300, bal_max = -1e300, bal_min = 1e300;
+        double w_max = -1e300, w_min = 1e300, M_max = -1e300, M_min = 1e300;
+    };
+    std::vector<Env> envelope; // per sleeper
+    std::vector<double> F_max, F_min;
+    std::vector<ContactLoss> losses;
+    double seat_static_max = 0;
+    bool partial = false; // the run stopped early (divergence); results up to that time
+    std::string failure;
+};
+
+RunResult run_dynamic(const CaseValues& cv, std::ostream* progress);
+nlohmann::json run_summary(const RunResult& r, const CaseValues& cv);
+void print_run(const RunResult& r, const CaseValues& cv, std::ostream& out);
+void write_run(const RunResult& r, const CaseValues& cv, const std::string& dir);
+
+} // namespace trackdyn::app
