@@ -491,8 +491,9 @@ void print_run(const RunResult& r, const CaseValues& cv, std::ostream& out) {
     line("dynamic increment (max F/P0 - 1)", j["dynamic_increment"], 100, "%");
     if (j.contains("dynamic_increment_per_mm")) {
         line("dynamic increment per mm of defect", j["dynamic_increment_per_mm"], 100, "% per mm");
-        out << "  (seed paper, single mass: 9.24 % per mm printed; 8.4 % from its eq. 35b, see "
-               "NOTES.md)\n";
+        if (cv.text("vehicle.model") == "unsprung")
+            out << "  (seed paper, single mass: 9.24 % per mm printed; 8.4 % from its eq. 35b, "
+                   "see NOTES.md)\n";
     }
     line("max rail-seat load", j["sleeper_reaction_max_N"], 1e-3, "kN");
     line("static rail-seat load", j["sleeper_reaction_static_N"], 1e-3, "kN");

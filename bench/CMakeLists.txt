@@ -1,1 +1,4 @@
-# Benchmarks come with the performance issue.
+# Benchmarks (Google Benchmark): ns per DOF per step, each phase separately. No pass/fail on time.
+add_executable(trackdyn_bench bench_step.cpp)
+target_link_libraries(trackdyn_bench PRIVATE trackdyn::solver benchmark::benchmark trackdyn_warnings)
+set_target_properties(trackdyn_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

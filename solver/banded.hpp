@@ -1,0 +1,68 @@
+#pragma once
+// A symmetric banded LDL^T factorisation and solve for the track's effective matrix.
+//
+// Why a kernel of our own: with the natural along-track numbering the effective matrix is banded
+// (half-bandwidth about 5), and the per-step cost is the forward and backward substitution, which
+// is latency bound. Eigen's SimplicialLDLT walks compressed columns through index arrays; this
+// kernel keeps each row of L contiguous (forward: a short dot product per row; backward: a short
+// axpy per row), which measured about 2.5 times faster on this machine (bench/RESULTS.md). Tested
+// against Eigen's SimplicialLDLT in tests/solver/test_banded.cpp.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <vector>
+
+namespace trackdyn::solver {
+
+class BandedLDLT {
+public:
+    BandedLDLT() = default;
+    // Factorises the symmetric matrix A (both triangles or the lower one; only the lower is read).
+    // Throws std::runtime_error if a pivot is not positive (A not positive definite).
+    explicit BandedLDLT(const Eigen::SparseMatrix<double>& A) { compute(A); }
+    void compute(const Eigen::SparseMatrix<double>& A);
+
+    int size() const { return n_; }
+    int bandwidth() const { return p_; }
+    // x <- A^-1 x, in place.
+    void solve_in_place(double* x) const;
+    void solve_in_place(Eigen::Ref<Eigen::VectorXd> x) const { solve_in_place(x.data()); }
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+        Eigen::VectorXd x = b;
+        solve_in_place(x.data());
+        return x;
+    }
+    // Every column of B.
+    Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const {
+        Eigen::MatrixXd X = B;
+        for (Eigen::Index j = 0; j < X.cols(); ++j) solve_in_place(X.col(j).data());
+        return X;
+    }
+
+private:
+    int n_ = 0, p_ = 0;
+    std::vector<double> L_;    // row i holds L(i, i-p .. i-1) at L_[i*p .. i*p+p-1] (zero-padded)
+    std::vector<double> dinv_; // 1 / D
+};
+
+// y = A x for a symmetric banded matrix stored like BandedLDLT's input (used for right-hand sides).
+class BandedSym {
+public:
+    BandedSym() = default;
+    BandedSym(const Eigen::SparseMatrix<double>& A, int p);
+    // y = A x
+    void multiply(const double* x, double* y) const;
+    // y = A x + B z with B of the same band (fused: one pass over both).
+    static void multiply2(const BandedSym& A, const double* x, const BandedSym& B, const double* z,
+                          double* y);
+    int size() const { return n_; }
+
+private:
+    int n_ = 0, p_ = 0;
+    std::vector<double> lo_; // row i: A(i, i-p .. i-1)
+    std::vector<double> d_;
+};
+
+// Half-bandwidth of a sparse matrix (max |i - j| over its entries).
+int half_bandwidth(const Eigen::SparseMatrix<double>& A);
+
+} // namespace trackdyn::solver
