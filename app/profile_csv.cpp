@@ -1,0 +1,124 @@
+#include "app/profile_csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace trackdyn::app {
+
+namespace {
+std::string trim(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    const auto b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(trim(c));
+    return cells;
+}
+
+// Strict number: the whole cell must parse.
+bool parse_cell(const std::string& s, double& v) {
+    if (s.empty()) return false;
+    try {
+        std::size_t used = 0;
+        v = std::stod(s, &used);
+        return used == s.size();
+    } catch (const std::out_of_range&) {
+        v = HUGE_VAL; // reported as non-finite
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+} // namespace
+
+std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::size_t columns) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot open the file");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    int lineno = 0;
+    bool seen_data = false;
+    while (std::getline(in, line)) {
+        ++lineno;
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        const auto cells = split(t);
+        std::vector<double> row;
+        bool numeric = cells.size() >= columns;
+        for (std::size_t c = 0; c < columns && numeric; ++c) {
+            double v = 0;
+            if (!parse_cell(cells[c], v)) numeric = false;
+            row.push_back(v);
+        }
+        if (!numeric) {
+            if (!seen_data && rows.empty()) {
+                seen_data = true; // the first non-numeric line is the header
+                continue;
+            }
+            if (cells.size() < columns)
+                throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" + t +
+                                         "' has " + std::to_string(cells.size()) +
+                                         " column(s), expected " + std::to_string(columns) +
+                                         " numbers separated by commas");
+            for (std::size_t c = 0; c < columns; ++c) {
+                double v = 0;
+                if (!parse_cell(cells[c], v))
+                    throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" +
+                                             cells[c] + "' in column " + std::to_string(c + 1) +
+                                             " is not a number");
+            }
+        }
+        seen_data = true;
+        for (std::size_t c = 0; c < columns; ++c)
+            if (!std::isfinite(row[c]))
+                throw std::runtime_error(path + ":" + std::to_string(lineno) + ": '" + cells[c] +
+                                         "' in column " + std::to_string(c + 1) +
+                                         " is not a finite number");
+        row.push_back(static_cast<double>(lineno)); // kept for messages of the callers
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+geometry::Profile read_profile_csv(const std::string& path, std::size_t min_points) {
+    const auto rows = read_numeric_csv(path, 2);
+    geometry::Profile p;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (i > 0 && !(rows[i][0] > rows[i - 1][0])) {
+            char b[200];
+            std::snprintf(b, sizeof b,
+                          ": x = %.9g m is not greater than the previous x = %.9g m (line %d); x "
+                          "must be strictly increasing",
+                          rows[i][0], rows[i - 1][0], static_cast<int>(rows[i - 1][2]));
+            throw std::runtime_error(path + ":" + std::to_string(static_cast<int>(rows[i][2])) + b);
+        }
+        p.x.push_back(rows[i][0]);
+        p.z.push_back(rows[i][1]);
+    }
+    if (p.x.size() < min_points)
+        throw std::runtime_error(path + ": " + std::to_string(p.x.size()) +
+                                 " profile point(s), at least " + std::to_string(min_points) +
+                                 " are needed (columns x_m,z_m)");
+    return p;
+}
+
+std::string profile_csv_text(const geometry::Profile& p, const std::string& header) {
+    std::string s = header + "\n";
+    char b[80];
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+        std::snprintf(b, sizeof b, "%.10g,%.10g\n", p.x[i], p.z[i]);
+        s += b;
+    }
+    return s;
+}
+
+} // namespace trackdyn::app
