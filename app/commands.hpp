@@ -32,5 +32,6 @@ CaseArgs parse_case_args(const Args& args, const std::string& command);
 
 int cmd_static(const Args& args, std::ostream& out, std::ostream& err);
 int cmd_keys(const Args& args, std::ostream& out, std::ostream& err);
+int cmd_geometry(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace trackdyn::app

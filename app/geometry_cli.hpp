@@ -1,0 +1,38 @@
+#pragma once
+// Internals of `trackdyn geometry SUBCOMMAND`: shared option parsing and writers. The numerics
+// live in geometry/; this layer reads files, parses options with units, prints and writes.
+#include "app/commands.hpp"
+#include "geometry/chord.hpp"
+#include "geometry/profile.hpp"
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace trackdyn::app::geo {
+
+namespace po = boost::program_options;
+
+// Parses `args` against `opts` (+ --help, --out, --quiet) with `positional` names; throws
+// std::invalid_argument ("HELP:..." for --help).
+po::variables_map parse(const Args& args, const std::string& sub, po::options_description opts,
+                        const std::vector<std::string>& positional, const std::string& usage);
+// A length option ("10m", "25 cm"); throws naming the option and the value.
+double length_opt(const po::variables_map& vm, const std::string& name);
+// The chord from --chord L or --behind A --ahead B.
+geometry::Chord chord_opt(const po::variables_map& vm);
+void add_chord_options(po::options_description& o);
+// A profile CSV, resampled to its mean step when not uniform (reported in `note`).
+geometry::Profile read_uniform(const std::string& path, std::string& note);
+std::string csv(const std::string& header, const std::vector<std::vector<double>>& cols);
+std::string fmt(const char* f, double v);
+nlohmann::json base_summary(const std::string& sub);
+
+int synth(const Args& a, std::ostream& out);
+int psd(const Args& a, std::ostream& out);
+int filter(const Args& a, std::ostream& out);
+int chord(const Args& a, std::ostream& out);
+int invert(const Args& a, std::ostream& out);
+int transfer(const Args& a, std::ostream& out);
+
+} // namespace trackdyn::app::geo

@@ -1,0 +1,362 @@
+// `trackdyn geometry`: dispatch, shared helpers, and the synth / psd / filter subcommands.
+#include "app/geometry_cli.hpp"
+#include "app/output.hpp"
+#include "app/profile_csv.hpp"
+#include "app/units.hpp"
+#include "geometry/en13848.hpp"
+#include "geometry/synthesis.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+namespace trackdyn::app {
+
+namespace geo {
+
+po::variables_map parse(const Args& args, const std::string& sub, po::options_description opts,
+                        const std::vector<std::string>& positional, const std::string& usage) {
+    opts.add_options()("help,h", "this help")("out,o", po::value<std::string>(),
+                                              "write CSV, summary.json and a PNG into this folder")(
+        "quiet,q", "print nothing");
+    po::positional_options_description pos;
+    for (const auto& p : positional) {
+        opts.add_options()(p.c_str(), po::value<std::string>(), "");
+        pos.add(p.c_str(), 1);
+    }
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw std::invalid_argument("trackdyn geometry " + sub + ": " + e.what());
+    }
+    if (vm.count("help")) {
+        std::ostringstream o;
+        o << "usage: trackdyn geometry " << sub << " " << usage << "\n" << opts;
+        throw std::invalid_argument("HELP:" + o.str());
+    }
+    for (const auto& p : positional)
+        if (!vm.count(p))
+            throw std::invalid_argument("trackdyn geometry " + sub + ": no " + p +
+                                        " given (usage: trackdyn geometry " + sub + " " + usage +
+                                        ")");
+    return vm;
+}
+
+double length_opt(const po::variables_map& vm, const std::string& name) {
+    const auto text = vm[name].as<std::string>();
+    try {
+        return parse_value(text, dim::length);
+    } catch (const std::exception& e) {
+        throw std::invalid_argument("--" + name + " = '" + text + "': " + e.what());
+    }
+}
+
+void add_chord_options(po::options_description& o) {
+    o.add_options()("chord", po::value<std::string>(),
+                    "symmetric chord length, e.g. 10m (default 10m)")(
+        "behind", po::value<std::string>(), "asymmetric chord: arm behind the point, e.g. 4m")(
+        "ahead", po::value<std::string>(), "asymmetric chord: arm ahead of the point, e.g. 6m");
+}
+
+geometry::Chord chord_opt(const po::variables_map& vm) {
+    const bool asym = vm.count("behind") || vm.count("ahead");
+    if (asym && vm.count("chord"))
+        throw std::invalid_argument("give either --chord or --behind and --ahead, not both");
+    geometry::Chord c = geometry::symmetric_chord(10);
+    if (vm.count("chord")) c = geometry::symmetric_chord(length_opt(vm, "chord"));
+    if (asym) {
+        if (!vm.count("behind") || !vm.count("ahead"))
+            throw std::invalid_argument("an asymmetric chord needs both --behind and --ahead");
+        c = {length_opt(vm, "behind"), length_opt(vm, "ahead")};
+    }
+    geometry::check_chord(c);
+    return c;
+}
+
+geometry::Profile read_uniform(const std::string& path, std::string& note) {
+    geometry::Profile p = read_profile_csv(path);
+    double dx = 0;
+    if (!geometry::is_uniform(p, &dx)) {
+        p = geometry::resample_uniform(p, dx);
+        note = "resampled to its mean step " + fmt("%.6g", dx) + " m";
+    }
+    return p;
+}
+
+std::string csv(const std::string& header, const std::vector<std::vector<double>>& cols) {
+    std::string s = header + "\n";
+    char b[40];
+    const std::size_t n = cols.empty() ? 0 : cols[0].size();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            std::snprintf(b, sizeof b, c ? ",%.10g" : "%.10g", cols[c][i]);
+            s += b;
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+std::string fmt(const char* f, double v) {
+    char b[256];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+nlohmann::json base_summary(const std::string& sub) {
+    return {{"command", "geometry " + sub}, {"version", TRACKDYN_VERSION}};
+}
+
+namespace {
+double rms(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x * x;
+    return v.empty() ? 0 : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+geometry::Spectrum spectrum_opt(const po::variables_map& vm) {
+    if (vm.count("psd-csv")) {
+        const auto path = vm["psd-csv"].as<std::string>();
+        const auto rows = read_numeric_csv(path, 2);
+        std::vector<double> w, S;
+        for (const auto& r : rows) w.push_back(r[0]), S.push_back(r[1]);
+        try {
+            return geometry::spectrum_table(w, S);
+        } catch (const std::exception& e) {
+            throw std::invalid_argument(path + ": " + e.what());
+        }
+    }
+    return geometry::spectrum_by_name(vm["spectrum"].as<std::string>());
+}
+} // namespace
+
+int synth(const Args& args, std::ostream& out) {
+    po::options_description o("options of 'trackdyn geometry synth'");
+    o.add_options()("spectrum", po::value<std::string>()->default_value("german-low"),
+                    ("PSD: " + geometry::spectrum_names()).c_str())(
+        "psd-csv", po::value<std::string>(),
+        "tabulated PSD instead: CSV of Omega [rad/m], S [m^2/(rad/m)]")(
+        "length", po::value<std::string>()->default_value("2000m"), "profile length (= period)")(
+        "step", po::value<std::string>()->default_value("0.1m"), "sample spacing")(
+        "lambda-min", po::value<std::string>()->default_value("1m"), "shortest wavelength")(
+        "lambda-max", po::value<std::string>()->default_value("150m"), "longest wavelength")(
+        "seed", po::value<unsigned long long>()->default_value(1), "random seed (phases)");
+    const auto vm = parse(args, "synth", o, {}, "[--spectrum NAME] [--length L] ... [--out DIR]");
+    const auto s = spectrum_opt(vm);
+    geometry::SynthesisOptions so;
+    so.length = length_opt(vm, "length");
+    so.step = length_opt(vm, "step");
+    so.lambda_min = length_opt(vm, "lambda-min");
+    so.lambda_max = length_opt(vm, "lambda-max");
+    so.seed = vm["seed"].as<unsigned long long>();
+    const auto syn = geometry::synthesise(s, so);
+    const double sample_var = rms(syn.profile.z) * rms(syn.profile.z);
+    const auto val = geometry::validity(s);
+    const bool outside = so.lambda_min < val.lambda_min || so.lambda_max > val.lambda_max;
+    if (!vm.count("quiet")) {
+        out << "synthesised " << s.name << " profile: " << syn.profile.x.size() << " points at "
+            << so.step << " m (" << syn.period << " m, periodic), band " << so.lambda_min << " to "
+            << so.lambda_max << " m, " << syn.components << " components, seed " << so.seed << "\n"
+            << fmt("  band RMS from the PSD  %.4f mm\n", 1e3 * std::sqrt(syn.variance_band))
+            << fmt("  RMS of the profile     %.4f mm\n", 1e3 * std::sqrt(sample_var));
+        if (outside)
+            out << "  note: the band reaches beyond the spectrum's range (" << val.lambda_min
+                << " to " << val.lambda_max << " m), where its PSD is zero\n";
+    }
+    if (vm.count("out")) {
+        const auto dir = vm["out"].as<std::string>();
+        auto j = base_summary("synth");
+        j["spectrum"] = s.name;
+        j["seed"] = so.seed;
+        j["length_m"] = syn.period;
+        j["step_m"] = so.step;
+        j["lambda_min_m"] = so.lambda_min;
+        j["lambda_max_m"] = so.lambda_max;
+        j["components"] = syn.components;
+        j["band_rms_m"] = std::sqrt(syn.variance_band);
+        j["profile_rms_m"] = std::sqrt(sample_var);
+        j["periodic"] = true;
+        const std::string text = profile_csv_text(syn.profile);
+        ensure_dir(dir);
+        write_atomic(dir + "/profile.csv", text);
+        write_json(dir + "/summary.json", j);
+        plot_png(dir + "/profile.png",
+                 "set datafile separator ','\nset grid\nset xlabel 'x [m]'\n"
+                 "set ylabel 'z [mm], down +'\nset yrange [*:*] reverse\n"
+                 "set title 'Synthesised " +
+                     s.name + " profile (seed " + std::to_string(so.seed) + ")'\nplot '" + dir +
+                     "/profile.csv' every ::1 using 1:($2*1000) with lines notitle\n");
+    }
+    return 0;
+}
+
+int psd(const Args& args, std::ostream& out) {
+    po::options_description o("options of 'trackdyn geometry psd'");
+    o.add_options()("segment", po::value<std::string>()->default_value("200m"),
+                    "Welch segment length")("overlap", po::value<double>()->default_value(0.5),
+                                            "segment overlap fraction [0, 0.95]")(
+        "window", po::value<std::string>()->default_value("hann"), "hann or rectangular")(
+        "spectra", po::value<std::string>()->default_value("german-low,german-high"),
+        "standard PSDs to overlay, comma separated");
+    const auto vm = parse(args, "psd", o, {"profile"}, "PROFILE.csv [--segment L] [--out DIR]");
+    std::string note;
+    const auto p = read_uniform(vm["profile"].as<std::string>(), note);
+    geometry::WelchOptions wo;
+    wo.segment = length_opt(vm, "segment");
+    wo.overlap = vm["overlap"].as<double>();
+    const auto win = vm["window"].as<std::string>();
+    if (win == "hann")
+        wo.window = geometry::Window::Hann;
+    else if (win == "rectangular")
+        wo.window = geometry::Window::Rectangular;
+    else
+        throw std::invalid_argument("--window = '" + win + "': expected hann or rectangular");
+    std::vector<geometry::Spectrum> overlay;
+    std::stringstream ss(vm["spectra"].as<std::string>());
+    for (std::string n; std::getline(ss, n, ',');)
+        if (!n.empty()) overlay.push_back(geometry::spectrum_by_name(n));
+    const auto e = geometry::welch(p, wo);
+    std::vector<std::vector<double>> cols = {e.omega, e.S};
+    std::string header = "omega_rad_per_m,S_m2_per_rad_per_m";
+    for (const auto& s : overlay) {
+        std::vector<double> c;
+        for (double w : e.omega) c.push_back(geometry::psd(s, w));
+        cols.push_back(c);
+        header += "," + s.name;
+    }
+    double var = 0;
+    for (std::size_t k = 0; k < e.S.size(); ++k) var += e.S[k] * e.omega[0];
+    if (!vm.count("quiet"))
+        out << "Welch PSD: " << e.segments << " segments of " << wo.segment << " m, " << win
+            << " window, overlap " << wo.overlap << ", " << fmt("%.1f", e.dof)
+            << " degrees of freedom per bin" << (note.empty() ? "" : "; " + note) << "\n"
+            << fmt("  RMS from the PSD %.4f mm\n", 1e3 * std::sqrt(var));
+    if (vm.count("out")) {
+        const auto dir = vm["out"].as<std::string>();
+        auto j = base_summary("psd");
+        j["profile"] = vm["profile"].as<std::string>();
+        j["segments"] = e.segments;
+        j["segment_m"] = wo.segment;
+        j["overlap"] = wo.overlap;
+        j["window"] = win;
+        j["dof"] = e.dof;
+        j["rms_m"] = std::sqrt(var);
+        const auto text = csv(header, cols);
+        ensure_dir(dir);
+        write_atomic(dir + "/psd.csv", text);
+        write_json(dir + "/summary.json", j);
+        std::string plot =
+            "set datafile separator ','\nset grid\nset logscale xy\nset format y '%g'\n"
+            "set xlabel 'wavenumber Omega [rad/m]'\n"
+            "set ylabel 'S [m^2/(rad/m)]'\nset title 'Welch PSD and standard spectra'\n"
+            "plot '" +
+            dir + "/psd.csv' every ::1 using 1:2 with lines title 'Welch'";
+        for (std::size_t i = 0; i < overlay.size(); ++i)
+            plot += ", '' every ::1 using 1:" + std::to_string(i + 3) + " with lines lw 2 title '" +
+                    overlay[i].name + "'";
+        plot_png(dir + "/psd.png", plot + "\n");
+    }
+    return 0;
+}
+
+int filter(const Args& args, std::ostream& out) {
+    po::options_description o("options of 'trackdyn geometry filter'");
+    o.add_options()("section", po::value<std::string>()->default_value("200m"),
+                    "section length of the report");
+    const auto vm = parse(args, "filter", o, {"profile"}, "PROFILE.csv [--section L] [--out DIR]");
+    std::string note;
+    const auto p = geometry::detrend(read_uniform(vm["profile"].as<std::string>(), note));
+    const double section = length_opt(vm, "section");
+    std::vector<std::vector<double>> cols = {p.x, p.z};
+    std::vector<std::vector<geometry::SectionStats>> stats;
+    std::vector<std::string> used;
+    for (const auto& b : geometry::en13848_bands()) {
+        const auto f = geometry::band_filter(p, b);
+        cols.push_back(f.z);
+        stats.push_back(geometry::section_stats(f, section));
+        used.push_back(b.name);
+    }
+    std::ostringstream t;
+    t << "EN 13848-1 longitudinal level, sections of " << section << " m"
+      << (note.empty() ? "" : " (" + note + ")") << "; standard deviation / largest defect (mean "
+      << "to peak) [mm]\n  from [m]    to [m]";
+    for (const auto& n : used) t << "        " << n << " sd    " << n << " peak";
+    t << "\n";
+    std::string sec_csv = "x_start_m,x_end_m";
+    for (const auto& n : used) sec_csv += "," + n + "_sd_m," + n + "_peak_m," + n + "_peak_x_m";
+    sec_csv += "\n";
+    nlohmann::json js = nlohmann::json::array();
+    for (std::size_t s = 0; s < stats[0].size(); ++s) {
+        t << fmt("%10.1f", stats[0][s].x_start) << fmt("%10.1f", stats[0][s].x_end);
+        sec_csv.append(fmt("%.10g", stats[0][s].x_start))
+            .append(",")
+            .append(fmt("%.10g", stats[0][s].x_end));
+        nlohmann::json row = {{"x_start_m", stats[0][s].x_start}, {"x_end_m", stats[0][s].x_end}};
+        for (std::size_t b = 0; b < stats.size(); ++b) {
+            const auto& st = stats[b][s];
+            t << fmt("%13.3f", 1e3 * st.sd) << fmt("%12.3f", 1e3 * st.peak);
+            for (double val : {st.sd, st.peak, st.peak_x})
+                sec_csv.append(",").append(fmt("%.10g", val));
+            row[used[b]] = {{"sd_m", st.sd}, {"peak_m", st.peak}, {"peak_x_m", st.peak_x}};
+        }
+        t << "\n";
+        sec_csv += "\n";
+        js.push_back(row);
+    }
+    if (!vm.count("quiet")) out << t.str();
+    if (vm.count("out")) {
+        const auto dir = vm["out"].as<std::string>();
+        auto j = base_summary("filter");
+        j["profile"] = vm["profile"].as<std::string>();
+        j["section_m"] = section;
+        j["filter"] = "zero-phase, Butterworth order 4 magnitude at each band limit (-3 dB)";
+        j["sections"] = js;
+        const auto text = csv("x_m,z_m,D1_m,D2_m,D3_m", cols);
+        ensure_dir(dir);
+        write_atomic(dir + "/filtered.csv", text);
+        write_atomic(dir + "/sections.csv", sec_csv);
+        write_json(dir + "/summary.json", j);
+        plot_png(dir + "/filter.png",
+                 "set datafile separator ','\nset grid\nset xlabel 'x [m]'\n"
+                 "set ylabel 'z [mm], down +'\nset yrange [*:*] reverse\n"
+                 "set title 'Profile and EN 13848-1 bands'\nplot '" +
+                     dir +
+                     "/filtered.csv' every ::1 using 1:($2*1000) with lines title 'profile "
+                     "(detrended)', "
+                     "'' every ::1 using 1:($3*1000) with lines title 'D1 3-25 m', "
+                     "'' every ::1 using 1:($4*1000) with lines title 'D2 25-70 m', "
+                     "'' every ::1 using 1:($5*1000) with lines title 'D3 70-150 m'\n");
+    }
+    return 0;
+}
+
+} // namespace geo
+
+int cmd_geometry(const Args& args, std::ostream& out, std::ostream&) {
+    static constexpr const char* usage =
+        "usage: trackdyn geometry SUBCOMMAND [options]   (docs/geometry.md)\n"
+        "  synth     seeded random profile from a PSD (FRA, German, Chinese, table)\n"
+        "  psd       Welch spectrum of a profile against the standard PSDs\n"
+        "  filter    EN 13848-1 D1/D2/D3 band filtering and section report\n"
+        "  chord     versine of a profile for a symmetric or asymmetric chord\n"
+        "  invert    profile from a recorded versine (or convert to another chord)\n"
+        "  transfer  the chord's transfer function, its zeros and maxima\n"
+        "`trackdyn geometry SUBCOMMAND --help` for its options.\n";
+    if (args.empty()) throw std::invalid_argument(std::string("no subcommand given\n") + usage);
+    const std::string sub = args[0];
+    const Args rest(args.begin() + 1, args.end());
+    if (sub == "--help" || sub == "-h") throw std::invalid_argument(std::string("HELP:") + usage);
+    if (sub == "synth") return geo::synth(rest, out);
+    if (sub == "psd") return geo::psd(rest, out);
+    if (sub == "filter") return geo::filter(rest, out);
+    if (sub == "chord") return geo::chord(rest, out);
+    if (sub == "invert") return geo::invert(rest, out);
+    if (sub == "transfer") return geo::transfer(rest, out);
+    throw std::invalid_argument("unknown geometry subcommand '" + sub + "'\n" + usage);
+}
+
+} // namespace trackdyn::app
