@@ -16,6 +16,8 @@ const std::vector<Command> g_commands = {
     {"static", "static response of the track under wheel loads, FE beside Zimmermann", cmd_static},
     {"run", "a vehicle running over the track: dynamic contact, sleeper and ballast loads",
      cmd_run},
+    {"geometry", "track geometry: synth, psd, filter, chord, invert, transfer (docs/geometry.md)",
+     cmd_geometry},
     {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
 };
 
