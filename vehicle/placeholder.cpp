@@ -1,1 +1,0 @@
-// Filled by later issues; a static library needs one source file.
