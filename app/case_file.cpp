@@ -78,16 +78,17 @@ double parse_number(const KeySpec& spec, const std::string& text) {
     return v;
 }
 
-CaseValues CaseValues::load(const std::string& path, const std::vector<std::string>& sets) {
+CaseValues CaseValues::load(const std::string& path, const std::vector<std::string>& sets,
+                            bool require_all) {
     std::ifstream in(path);
     if (!in) throw CaseError(path + ": cannot open the case file");
     std::stringstream ss;
     ss << in.rdbuf();
-    return parse(ss.str(), path, sets);
+    return parse(ss.str(), path, sets, require_all);
 }
 
 CaseValues CaseValues::parse(const std::string& text, const std::string& name,
-                             const std::vector<std::string>& sets) {
+                             const std::vector<std::string>& sets, bool require_all) {
     CaseValues cv;
     cv.file_ = name;
     const auto lines = key_lines(text);
@@ -123,10 +124,11 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
     for (const auto& s : sets) {
         const auto eq = s.find('=');
         if (eq == std::string::npos)
-            throw CaseError("--set '" + s + "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
+            throw CaseError("--set '" + s +
+                            "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
         cv.set(trim(s.substr(0, eq)), trim(s.substr(eq + 1)), "--set " + s);
     }
-    cv.check_required();
+    if (require_all) cv.check_required();
     return cv;
 }
 
@@ -154,7 +156,8 @@ void CaseValues::validate_entry(const KeySpec& spec, const Entry& e) const {
         case Kind::List: {
             const auto items = split_list(e.text);
             if (items.empty() || (items.size() == 1 && items[0].empty()))
-                throw std::invalid_argument("expected a comma-separated list of " + describe(spec.dim));
+                throw std::invalid_argument("expected a comma-separated list of " +
+                                            describe(spec.dim));
             for (const auto& it : items) parse_number(spec, it);
             break;
         }
@@ -205,7 +208,9 @@ const Entry* CaseValues::entry(const std::string& key) const {
     return it == entries_.end() || it->second.empty() ? nullptr : &it->second.back();
 }
 
-bool CaseValues::is_set(const std::string& key) const { return entry(key) != nullptr; }
+bool CaseValues::is_set(const std::string& key) const {
+    return entry(key) != nullptr;
+}
 
 std::string CaseValues::origin(const std::string& key) const {
     const Entry* e = entry(key);

@@ -26,10 +26,15 @@ struct Entry {
 class CaseValues {
 public:
     // Reads `path` and applies `sets` ("key=value") on top; validates everything.
-    static CaseValues load(const std::string& path, const std::vector<std::string>& sets = {});
+    // require_all = false skips the required-key check (a command that needs no track, such as
+    // `trackdyn sdof` with direct parameters, calls check_required() itself when it does).
+    static CaseValues load(const std::string& path, const std::vector<std::string>& sets = {},
+                           bool require_all = true);
     // From text (tests, sweeps): `name` is used in messages.
     static CaseValues parse(const std::string& text, const std::string& name,
-                            const std::vector<std::string>& sets = {});
+                            const std::vector<std::string>& sets = {}, bool require_all = true);
+    // Throws CaseError naming the first required key that is missing.
+    void check_required() const;
 
     bool is_set(const std::string& key) const; // given in the file or by --set
     // The value in SI; nullopt when the key is unset or its default is a word ("auto", "preset").
@@ -55,7 +60,6 @@ public:
 
 private:
     void validate_entry(const KeySpec& spec, const Entry& e) const;
-    void check_required() const;
     const Entry* entry(const std::string& key) const;
     std::string file_;
     std::map<std::string, std::vector<Entry>> entries_;

@@ -28,9 +28,12 @@ struct CaseArgs {
     bool quiet = false;
 };
 // Parses them (throws std::invalid_argument on bad options); `usage` is printed with --help.
-CaseArgs parse_case_args(const Args& args, const std::string& command);
+// case_optional: no CASE is not an error (the command then works from --set values alone).
+CaseArgs parse_case_args(const Args& args, const std::string& command, bool case_optional = false);
 
 int cmd_static(const Args& args, std::ostream& out, std::ostream& err);
+int cmd_sdof(const Args& args, std::ostream& out, std::ostream& err);   // app/sdof_command.cpp
+int cmd_design(const Args& args, std::ostream& out, std::ostream& err); // app/design_command.cpp
 int cmd_keys(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace trackdyn::app
