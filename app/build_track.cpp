@@ -135,8 +135,7 @@ void apply_variations(const CaseValues& cv, fem::TrackSpec& t) {
         const std::string where = e.origin + ": track.override: ";
         fem::SupportStack probe;
         if (!field(probe, tg.key))
-            throw CaseError(where + "'" + tg.key +
-                            "' cannot vary per sleeper (see docs/case-file.md)");
+            throw CaseError(where + "'" + tg.key + "' cannot vary per sleeper (see docs/case-file.md)");
         const double v = parse_for(tg.key, tg.value, where);
         for (int j = tg.first; j <= tg.last; ++j) *field(t.supports[j], tg.key) = v;
     }
@@ -153,17 +152,15 @@ void apply_variations(const CaseValues& cv, fem::TrackSpec& t) {
         const double v2 = parse_for(tg.key, trim(tg.value.substr(arrow + 2)), where);
         if (std::isinf(v1) || std::isinf(v2)) throw CaseError(where + "a ramp needs finite values");
         for (int j = tg.first; j <= tg.last; ++j) {
-            const double f =
-                tg.last == tg.first ? 1.0 : double(j - tg.first) / (tg.last - tg.first);
+            const double f = tg.last == tg.first ? 1.0 : double(j - tg.first) / (tg.last - tg.first);
             *field(t.supports[j], tg.key) = v1 + f * (v2 - v1);
         }
     }
     for (int j = 0; j < n; ++j) {
         const auto& s = t.supports[j];
         if (!(s.pad_k > 0))
-            throw CaseError(
-                cv.file() + ": sleeper " + std::to_string(j) +
-                ": pad stiffness must be > 0 (a rail seat without a pad holds nothing)");
+            throw CaseError(cv.file() + ": sleeper " + std::to_string(j) +
+                            ": pad stiffness must be > 0 (a rail seat without a pad holds nothing)");
     }
 }
 
@@ -184,8 +181,7 @@ fem::TrackSpec build_track(const CaseValues& cv, double reach) {
     }
     t.supports.assign(t.sleepers, nominal);
     if (cv.text("track.foundation") == "continuous") {
-        t.continuous_k =
-            cv.number_opt("track.foundation_modulus").value_or(nominal.total_k() / t.spacing);
+        t.continuous_k = cv.number_opt("track.foundation_modulus").value_or(nominal.total_k() / t.spacing);
         t.continuous_c = cv.number("track.foundation_damping");
     }
     apply_variations(cv, t);

@@ -14,12 +14,8 @@ fem::SupportStack build_support(const CaseValues& cv);
 fem::TrackSpec build_track(const CaseValues& cv, double reach);
 
 // Index of the centre sleeper (the origin of load positions).
-inline int centre_sleeper(const fem::TrackSpec& t) {
-    return (t.sleepers - 1) / 2;
-}
-inline double centre_x(const fem::TrackSpec& t) {
-    return centre_sleeper(t) * t.spacing;
-}
+inline int centre_sleeper(const fem::TrackSpec& t) { return (t.sleepers - 1) / 2; }
+inline double centre_x(const fem::TrackSpec& t) { return centre_sleeper(t) * t.spacing; }
 
 // Zimmermann's beta [1/m] of the nominal stack: for decay-length checks.
 double nominal_beta(const CaseValues& cv);

@@ -46,8 +46,7 @@ bool plot_png(const std::string& path, const std::string& body) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
     const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
     const std::string script = "set terminal pngcairo size 1000,650 noenhanced font 'sans,10'\n"
-                               "set output '" +
-                               tmp + "'\n" + body + "\nunset output\n";
+                               "set output '" + tmp + "'\n" + body + "\nunset output\n";
     FILE* p = ::popen("gnuplot", "w");
     if (!p) throw std::runtime_error("cannot start gnuplot for '" + path + "'");
     std::fputs(script.c_str(), p);

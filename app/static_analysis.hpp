@@ -10,14 +10,14 @@
 namespace trackdyn::app {
 
 struct StaticFigures {
-    double deflection_max = 0;       // [m]
-    double track_stiffness = 0;      // first wheel alone: P / w under it [N/m]
-    double moment_max = 0;           // sagging [N m]
-    double foot_stress_max = 0;      // [Pa]
-    double seat_load_max = 0;        // rail-seat (pad) load [N]
+    double deflection_max = 0;      // [m]
+    double track_stiffness = 0;     // first wheel alone: P / w under it [N/m]
+    double moment_max = 0;          // sagging [N m]
+    double foot_stress_max = 0;     // [Pa]
+    double seat_load_max = 0;       // rail-seat (pad) load [N]
     double sleeper_reaction_max = 0; // force from the sleeper into the ballast [N]
     double ballast_pressure_max = 0; // [Pa]
-    int sleeper_max = 0;             // index of the most loaded sleeper
+    int sleeper_max = 0;            // index of the most loaded sleeper
 };
 
 struct SleeperRow {

@@ -45,16 +45,12 @@ const Unit* find_base(std::string_view s) {
     return nullptr;
 }
 
-Dimension scaled(const Dimension& d, double p) {
-    return {d.kg * p, d.m * p, d.s * p};
-}
+Dimension scaled(const Dimension& d, double p) { return {d.kg * p, d.m * p, d.s * p}; }
 Dimension plus(const Dimension& a, const Dimension& b) {
     return {a.kg + b.kg, a.m + b.m, a.s + b.s};
 }
 
-bool close(double a, double b) {
-    return std::abs(a - b) < 1e-9;
-}
+bool close(double a, double b) { return std::abs(a - b) < 1e-9; }
 
 // One term such as "kN", "mm^2", "m^1.5" -> factor and dimension.
 Quantity parse_term(std::string_view term, std::string_view whole) {
@@ -84,9 +80,7 @@ Quantity parse_term(std::string_view term, std::string_view whole) {
                 }
         }
     }
-    if (!u)
-        throw std::invalid_argument("unknown unit '" + std::string(sym) + "' in '" +
-                                    std::string(whole) + "'");
+    if (!u) throw std::invalid_argument("unknown unit '" + std::string(sym) + "' in '" + std::string(whole) + "'");
     return {std::pow(factor * u->factor, power), scaled(u->dim, power), true};
 }
 
@@ -154,17 +148,14 @@ Quantity parse_quantity(std::string_view text) {
             continue;
         }
         if (c == '/') {
-            if (denom)
-                throw std::invalid_argument("more than one '/' in unit '" + std::string(unit) +
-                                            "'");
+            if (denom) throw std::invalid_argument("more than one '/' in unit '" + std::string(unit) + "'");
             denom = true;
             ++i;
             continue;
         }
         std::size_t j = i;
         while (j < unit.size() && unit[j] != '*' && unit[j] != ' ' && unit[j] != '/' &&
-               !(unit[j] == '.' && j + 1 < unit.size() &&
-                 !std::isdigit(static_cast<unsigned char>(unit[j + 1]))))
+               !(unit[j] == '.' && j + 1 < unit.size() && !std::isdigit(static_cast<unsigned char>(unit[j + 1]))))
             ++j;
         const Quantity term = parse_term(unit.substr(i, j - i), unit);
         q.value = denom ? q.value / term.value : q.value * term.value;
@@ -176,8 +167,8 @@ Quantity parse_quantity(std::string_view text) {
 
 double parse_value(std::string_view text, const Dimension& expected) {
     const Quantity q = parse_quantity(text);
-    if (!q.has_unit ||
-        (close(q.dim.kg, expected.kg) && close(q.dim.m, expected.m) && close(q.dim.s, expected.s)))
+    if (!q.has_unit || (close(q.dim.kg, expected.kg) && close(q.dim.m, expected.m) &&
+                        close(q.dim.s, expected.s)))
         return q.value; // a bare number is SI of the expected quantity
     throw std::invalid_argument("'" + std::string(text) + "' is " + describe(q.dim) +
                                 ", expected " + describe(expected));

@@ -26,14 +26,14 @@ inline constexpr Dimension frequency{0, 0, -1};
 inline constexpr Dimension speed{0, 1, -1};
 inline constexpr Dimension acceleration{0, 1, -2};
 inline constexpr Dimension force{1, 1, -2};
-inline constexpr Dimension pressure{1, -1, -2};           // also modulus [Pa]
-inline constexpr Dimension stiffness{1, 0, -2};           // [N/m]
+inline constexpr Dimension pressure{1, -1, -2};   // also modulus [Pa]
+inline constexpr Dimension stiffness{1, 0, -2};   // [N/m]
 inline constexpr Dimension modulus_per_length{1, -1, -2}; // foundation modulus [N/m^2]
-inline constexpr Dimension damping{1, 0, -1};             // [N s/m]
+inline constexpr Dimension damping{1, 0, -1};     // [N s/m]
 inline constexpr Dimension damping_per_length{1, -1, -1}; // [N s/m^2]
 inline constexpr Dimension hertz_constant{1, -0.5, -2};   // [N/m^1.5]
-inline constexpr Dimension moment{1, 2, -2};              // [N m]
-inline constexpr Dimension flexural_rigidity{1, 3, -2};   // [N m^2]
+inline constexpr Dimension moment{1, 2, -2};      // [N m]
+inline constexpr Dimension flexural_rigidity{1, 3, -2}; // [N m^2]
 } // namespace dim
 
 // A readable name of a dimension with examples of units ("a stiffness [N/m], e.g. kN/mm, MN/m").
