@@ -78,16 +78,17 @@ double parse_number(const KeySpec& spec, const std::string& text) {
     return v;
 }
 
-CaseValues CaseValues::load(const std::string& path, const std::vector<std::string>& sets) {
+CaseValues CaseValues::load(const std::string& path, const std::vector<std::string>& sets,
+                            bool require_all) {
     std::ifstream in(path);
     if (!in) throw CaseError(path + ": cannot open the case file");
     std::stringstream ss;
     ss << in.rdbuf();
-    return parse(ss.str(), path, sets);
+    return parse(ss.str(), path, sets, require_all);
 }
 
 CaseValues CaseValues::parse(const std::string& text, const std::string& name,
-                             const std::vector<std::string>& sets) {
+                             const std::vector<std::string>& sets, bool require_all) {
     CaseValues cv;
     cv.file_ = name;
     cv.read(text, name, 0);
@@ -98,7 +99,7 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
                             "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
         cv.set(trim(s.substr(0, eq)), trim(s.substr(eq + 1)), "--set " + s);
     }
-    cv.check_required();
+    if (require_all) cv.check_required();
     return cv;
 }
 

@@ -18,6 +18,8 @@ const std::vector<Command> g_commands = {
      cmd_run},
     {"geometry", "track geometry: synth, psd, filter, chord, invert, transfer (docs/geometry.md)",
      cmd_geometry},
+    {"sdof", "the paper's single-mass model: Table 1, Figs. 8/9, V_crit, worked example", cmd_sdof},
+    {"design", "design loads (static, semi-static, dynamic), limits, pad comparison", cmd_design},
     {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
 };
 
@@ -34,7 +36,7 @@ const std::vector<Command>& commands() {
     return g_commands;
 }
 
-CaseArgs parse_case_args(const Args& args, const std::string& command) {
+CaseArgs parse_case_args(const Args& args, const std::string& command, bool case_optional) {
     CaseArgs a;
     po::options_description opts("options of 'trackdyn " + command + "'");
     opts.add_options()("help,h", "this help")("out,o", po::value<std::string>(&a.out_dir),
@@ -60,7 +62,7 @@ CaseArgs parse_case_args(const Args& args, const std::string& command) {
           << opts;
         throw std::invalid_argument("HELP:" + o.str());
     }
-    if (a.case_file.empty())
+    if (a.case_file.empty() && !case_optional)
         throw std::invalid_argument("trackdyn " + command +
                                     ": no case file given (usage: trackdyn " + command +
                                     " CASE.ini [--out DIR] [--set KEY=VALUE])");

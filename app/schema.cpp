@@ -11,6 +11,7 @@ std::vector<KeySpec> build_schema() {
     add_track_keys(keys);
     add_static_keys(keys);
     add_dynamics_keys(keys);
+    add_sdof_keys(keys);
     return keys;
 }
 

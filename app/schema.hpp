@@ -44,5 +44,6 @@ std::string schema_markdown();
 void add_track_keys(std::vector<KeySpec>& keys);
 void add_static_keys(std::vector<KeySpec>& keys);
 void add_dynamics_keys(std::vector<KeySpec>& keys);
+void add_sdof_keys(std::vector<KeySpec>& keys); // [sdof] and [design]: app/schema_sdof.cpp
 
 } // namespace trackdyn::app
