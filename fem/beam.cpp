@@ -1,5 +1,8 @@
 #include "fem/beam.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace trackdyn::fem {
 
 Mat4 eb_stiffness(double EI, double L) {
@@ -15,16 +18,20 @@ Mat4 eb_stiffness(double EI, double L) {
 Mat4 eb_mass(double m, double L) {
     const double L2 = L * L;
     Mat4 k;
-    k << 156, 22 * L, 54, -13 * L,      //
+    k << 156, 22 * L, 54, -13 * L,       //
         22 * L, 4 * L2, 13 * L, -3 * L2, //
         54, 13 * L, 156, -22 * L,        //
         -13 * L, -3 * L2, -22 * L, 4 * L2;
     return k * (m * L / 420.0);
 }
 
-Mat4 winkler_stiffness(double k, double L) { return eb_mass(k, L); }
+Mat4 winkler_stiffness(double k, double L) {
+    return eb_mass(k, L);
+}
 
-double shear_parameter(double EI, double kGA, double L) { return 12.0 * EI / (kGA * L * L); }
+double shear_parameter(double EI, double kGA, double L) {
+    return 12.0 * EI / (kGA * L * L);
+}
 
 Mat4 timoshenko_stiffness(double EI, double kGA, double L) {
     const double p = shear_parameter(EI, kGA, L);
@@ -57,20 +64,39 @@ Mat4 timoshenko_mass(double m, double rhoI, double EI, double kGA, double L) {
     const double r22 = (2.0 / 15 + p / 6 + p2 / 3) * L2;
     const double r24 = (-1.0 / 30 - p / 6 + p2 / 6) * L2;
     Mat4 r;
-    r << 6.0 / 5, r12, -6.0 / 5, r12, //
-        r12, r22, -r12, r24,          //
+    r << 6.0 / 5, r12, -6.0 / 5, r12,  //
+        r12, r22, -r12, r24,           //
         -6.0 / 5, -r12, 6.0 / 5, -r12, //
         r12, r24, -r12, r22;
     const double d = (1 + p) * (1 + p);
     return t * (m * L / d) + r * (rhoI / (d * L));
 }
 
+double clamped_point_load_w(double s, double sp, double L, double EI, double kGA) {
+    // Cantilever clamped at 0: deflection at x from a unit force at c (bending plus shear; the
+    // shear strain V / kGA adds to the slope left of c only) and the section rotation at the tip.
+    const double shear_flex = std::isinf(kGA) ? 0.0 : 1.0 / kGA;
+    auto w_force = [&](double x, double c) {
+        const double bend =
+            x <= c ? x * x * (3 * c - x) / (6 * EI) : c * c * (3 * x - c) / (6 * EI);
+        return bend + std::min(x, c) * shear_flex;
+    };
+    // The clamp at L: an end force F and couple C (conjugate to w and theta) that cancel the tip
+    // deflection and rotation of the load: [f_ww f_wt; f_wt f_tt] [F; C] = -[w_P; t_P].
+    const double fww = w_force(L, L), fwt = L * L / (2 * EI), ftt = L / EI;
+    const double wP = w_force(L, sp), tP = sp * sp / (2 * EI);
+    const double det = fww * ftt - fwt * fwt;
+    const double F = -(ftt * wP - fwt * tP) / det;
+    const double C = -(fww * tP - fwt * wP) / det;
+    return w_force(s, sp) + F * w_force(s, L) + C * s * s / (2 * EI);
+}
+
 Vec4 shape_w(double xi, double L, double phi) {
     const double x2 = xi * xi, x3 = x2 * xi, s = 1.0 / (1.0 + phi);
     Vec4 n;
-    n << s * (2 * x3 - 3 * x2 - phi * xi + 1 + phi),          //
+    n << s * (2 * x3 - 3 * x2 - phi * xi + 1 + phi),            //
         s * L * (x3 - (2 + phi / 2) * x2 + (1 + phi / 2) * xi), //
-        s * (-2 * x3 + 3 * x2 + phi * xi),                     //
+        s * (-2 * x3 + 3 * x2 + phi * xi),                      //
         s * L * (x3 - (1 - phi / 2) * x2 - (phi / 2) * xi);
     return n;
 }
@@ -78,9 +104,9 @@ Vec4 shape_w(double xi, double L, double phi) {
 Vec4 shape_w_dx(double xi, double L, double phi) {
     const double x2 = xi * xi, s = 1.0 / (1.0 + phi);
     Vec4 n;
-    n << s * (6 * x2 - 6 * xi - phi) / L,          //
+    n << s * (6 * x2 - 6 * xi - phi) / L,                      //
         s * (3 * x2 - 2 * (2 + phi / 2) * xi + (1 + phi / 2)), //
-        s * (-6 * x2 + 6 * xi + phi) / L,                     //
+        s * (-6 * x2 + 6 * xi + phi) / L,                      //
         s * (3 * x2 - 2 * (1 - phi / 2) * xi - (phi / 2));
     return n;
 }

@@ -33,4 +33,10 @@ Vec4 shape_w(double xi, double L, double phi = 0.0);
 // d/dx of shape_w [1/m] (the slope of the displacement line).
 Vec4 shape_w_dx(double xi, double L, double phi = 0.0);
 
+// Deflection [m/N] at s of an element of length L clamped at both ends (w = theta = 0) under a unit
+// point load at sp (0 <= s, sp <= L), bending EI [N m^2] plus shear kGA [N] (kGA = +infinity:
+// Euler-Bernoulli). Added to the shape-function interpolation of the nodal values it gives the
+// exact deflection inside a loaded element (the interpolation alone is exact only between loads).
+double clamped_point_load_w(double s, double sp, double L, double EI, double kGA);
+
 } // namespace trackdyn::fem

@@ -1,7 +1,9 @@
 #include "solver/statics.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace trackdyn::solver {
@@ -28,6 +30,16 @@ double StaticSolution::deflection(double x) const {
     const auto n = model_->shape(p);
     double w = 0;
     for (int i = 0; i < 4; ++i) w += n[i] * u_[d[i]];
+    // A load inside this element bends it between the nodes: add the clamped-element solution,
+    // so that w is exact for discrete supports (the interpolation alone misses up to a few %).
+    const auto& rail = model_->spec().rail;
+    const double kGA = rail.timoshenko ? rail.kGA() : std::numeric_limits<double>::infinity();
+    const double L = model_->element_length(), x0 = model_->node_x(p.element);
+    for (const auto& l : loads_) {
+        if (model_->locate(l.x).element != p.element) continue;
+        w += l.P *
+             fem::clamped_point_load_w(p.xi * L, std::clamp(l.x - x0, 0.0, L), L, rail.EI(), kGA);
+    }
     return w;
 }
 
@@ -37,7 +49,8 @@ fem::Vec4 StaticSolution::end_forces(int e) const {
     for (int i = 0; i < 4; ++i) ue[i] = u_[d[i]];
     fem::Mat4 ke = model_->rail_stiffness();
     const auto& spec = model_->spec();
-    if (spec.continuous()) ke += fem::winkler_stiffness(spec.continuous_k, model_->element_length());
+    if (spec.continuous())
+        ke += fem::winkler_stiffness(spec.continuous_k, model_->element_length());
     fem::Vec4 q = ke * ue;
     for (const auto& l : loads_) {
         const auto p = model_->locate(l.x);
@@ -57,8 +70,8 @@ constexpr double g[4] = {-0.8611363115940526, -0.3399810435848563, 0.33998104358
 constexpr double wg[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                           0.3478548451374538};
 Section section_forces(const fem::TrackModel& model, const Eigen::VectorXd& u,
-                              const std::vector<fem::AxleLoad>& loads, const fem::Vec4& q, int e,
-                              double s) {
+                       const std::vector<fem::AxleLoad>& loads, const fem::Vec4& q, int e,
+                       double s) {
     const double x0 = model.node_x(e);
     double M = q[1] - q[0] * s, V = -q[0];
     for (const auto& l : loads) {
@@ -104,8 +117,7 @@ double StaticSolution::shear(double x) const {
 
 StaticSolution solve_static(const fem::TrackModel& model, const std::vector<fem::AxleLoad>& loads) {
     const auto sys = fem::assemble_sparse(model);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower,
-                          Eigen::NaturalOrdering<int>>
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
         ldlt(sys.K);
     if (ldlt.info() != Eigen::Success)
         throw std::runtime_error("static solve: the stiffness matrix could not be factorised");

@@ -22,10 +22,12 @@ public:
     const fem::TrackModel& model() const { return *model_; }
     const std::vector<fem::AxleLoad>& loads() const { return loads_; }
 
-    double deflection(double x) const; // rail deflection [m], down +
+    double deflection(double x) const; // rail deflection [m], down +; exact inside loaded elements
     double moment(double x) const;     // rail bending moment [N m], sagging +
     double shear(double x) const;      // dM/dx [N]
-    fem::SupportForces support(int sleeper) const { return fem::support_forces(*model_, sleeper, u_); }
+    fem::SupportForces support(int sleeper) const {
+        return fem::support_forces(*model_, sleeper, u_);
+    }
 
 private:
     // Forces on element e at its nodes from the rest of the structure: K_e u_e - f_e.
