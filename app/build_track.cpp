@@ -24,6 +24,30 @@ fem::Rail build_rail(const CaseValues& cv) {
     return r;
 }
 
+namespace {
+// The two Kelvin links of a stack enter K as finite springs: a rigid link would put an infinite
+// entry into the stiffness matrix. `where` names the sleeper (or the nominal stack).
+void check_stack(const fem::SupportStack& s, const CaseValues& cv, const std::string& where) {
+    if (s.upper_k() == fem::rigid)
+        throw CaseError(cv.where("pad.stiffness") + where +
+                        "the rail seat link (rail.seat_stiffness in series with pad.stiffness) is "
+                        "rigid; expected a finite pad stiffness > 0");
+    if (s.lower_k() == fem::rigid)
+        throw CaseError(cv.where("ballast.stiffness") + where +
+                        "the sleeper link (sleeper.stiffness, ballast.stiffness and, without a "
+                        "ballast mass, subgrade.stiffness in series) is rigid; expected a finite "
+                        "ballast stiffness > 0");
+    if (s.ballast_m > 0 && s.subgrade_k == fem::rigid)
+        throw CaseError(cv.where("ballast.mass") + where +
+                        "a ballast mass needs a finite subgrade.stiffness beneath it (it would sit "
+                        "on a rigid base and never move)");
+    if ((s.shear_k > 0 || s.shear_c > 0) && !(s.ballast_m > 0))
+        throw CaseError(
+            cv.where("ballast.shear_stiffness") + where +
+            "the shear coupling acts between ballast masses; expected ballast.mass > 0");
+}
+} // namespace
+
 fem::SupportStack build_support(const CaseValues& cv) {
     fem::SupportStack s;
     s.rail_k = cv.number("rail.seat_stiffness");
@@ -38,9 +62,7 @@ fem::SupportStack build_support(const CaseValues& cv) {
     s.shear_c = cv.number("ballast.shear_damping");
     s.subgrade_k = cv.number("subgrade.stiffness");
     s.subgrade_c = cv.number("subgrade.damping");
-    if (s.pad_k == fem::rigid && s.ballast_k == fem::rigid && s.subgrade_k == fem::rigid)
-        throw CaseError(cv.where("pad.stiffness") + "the support stack is rigid throughout; at "
-                                                    "least one layer needs a finite stiffness");
+    check_stack(s, cv, "");
     return s;
 }
 
@@ -135,7 +157,8 @@ void apply_variations(const CaseValues& cv, fem::TrackSpec& t) {
         const std::string where = e.origin + ": track.override: ";
         fem::SupportStack probe;
         if (!field(probe, tg.key))
-            throw CaseError(where + "'" + tg.key + "' cannot vary per sleeper (see docs/case-file.md)");
+            throw CaseError(where + "'" + tg.key +
+                            "' cannot vary per sleeper (see docs/case-file.md)");
         const double v = parse_for(tg.key, tg.value, where);
         for (int j = tg.first; j <= tg.last; ++j) *field(t.supports[j], tg.key) = v;
     }
@@ -152,15 +175,15 @@ void apply_variations(const CaseValues& cv, fem::TrackSpec& t) {
         const double v2 = parse_for(tg.key, trim(tg.value.substr(arrow + 2)), where);
         if (std::isinf(v1) || std::isinf(v2)) throw CaseError(where + "a ramp needs finite values");
         for (int j = tg.first; j <= tg.last; ++j) {
-            const double f = tg.last == tg.first ? 1.0 : double(j - tg.first) / (tg.last - tg.first);
+            const double f =
+                tg.last == tg.first ? 1.0 : double(j - tg.first) / (tg.last - tg.first);
             *field(t.supports[j], tg.key) = v1 + f * (v2 - v1);
         }
     }
     for (int j = 0; j < n; ++j) {
         const auto& s = t.supports[j];
-        if (!(s.pad_k > 0))
-            throw CaseError(cv.file() + ": sleeper " + std::to_string(j) +
-                            ": pad stiffness must be > 0 (a rail seat without a pad holds nothing)");
+        check_stack(s, cv,
+                    "after track.override / track.ramp, sleeper " + std::to_string(j) + ": ");
     }
 }
 
@@ -172,7 +195,13 @@ fem::TrackSpec build_track(const CaseValues& cv, double reach) {
     t.spacing = cv.number("sleeper.spacing");
     t.elements_per_bay = static_cast<int>(*cv.integer_opt("track.elements_per_bay"));
     const fem::SupportStack nominal = build_support(cv);
-    const double beta = fem::Zimmermann(t.rail.EI(), nominal.total_k(), t.spacing).beta();
+    const bool continuous = cv.text("track.foundation") == "continuous";
+    const double k_found =
+        continuous
+            ? cv.number_opt("track.foundation_modulus").value_or(nominal.total_k() / t.spacing)
+            : nominal.total_k() / t.spacing;
+    // The decay length follows the foundation the model stands on.
+    const double beta = fem::Zimmermann(t.rail.EI(), k_found * t.spacing, t.spacing).beta();
     if (auto n = cv.integer_opt("track.sleepers")) {
         t.sleepers = static_cast<int>(*n);
     } else {
@@ -180,8 +209,8 @@ fem::TrackSpec build_track(const CaseValues& cv, double reach) {
         t.sleepers = 2 * static_cast<int>(std::ceil(half / t.spacing)) + 1;
     }
     t.supports.assign(t.sleepers, nominal);
-    if (cv.text("track.foundation") == "continuous") {
-        t.continuous_k = cv.number_opt("track.foundation_modulus").value_or(nominal.total_k() / t.spacing);
+    if (continuous) {
+        t.continuous_k = k_found;
         t.continuous_c = cv.number("track.foundation_damping");
     }
     apply_variations(cv, t);

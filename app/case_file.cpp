@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -47,6 +48,26 @@ std::multimap<std::string, int> key_lines(const std::string& text) {
     return lines;
 }
 
+std::string num_text(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+// Boost reports a malformed line by its text only: find its number for the message.
+int bad_line(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+        if (t[0] == '[' ? t.back() != ']' : t.find('=') == std::string::npos) return n;
+    }
+    return 0;
+}
+
 bool is_word_default(const std::string& s) {
     return s == "preset" || s == "auto" || s == "smeared" || s == "-";
 }
@@ -72,7 +93,7 @@ double parse_number(const KeySpec& spec, const std::string& text) {
     if (spec.rigid_ok && (text == "rigid" || text == "inf")) return INFINITY;
     double v = parse_value(text, spec.dim);
     if (v < spec.lo || (spec.lo_open && v == spec.lo) || v > spec.hi)
-        throw std::invalid_argument("value " + std::to_string(v) + " " + spec.unit +
+        throw std::invalid_argument("value " + num_text(v) + " " + spec.unit +
                                     " is out of range: expected " + range_message(spec) +
                                     (spec.rigid_ok ? " (or rigid)" : ""));
     return v;
@@ -98,7 +119,9 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
         po::options_description none;
         parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
     } catch (const po::error& e) {
-        throw CaseError(name + ": " + e.what());
+        const int line = bad_line(text);
+        throw CaseError(name + (line ? ":" + std::to_string(line) : std::string()) + ": " +
+                        e.what() + " (expected 'key = value', '[section]' or a # comment)");
     }
     for (const auto& opt : parsed.options) {
         const std::string& key = opt.string_key;
@@ -123,7 +146,8 @@ CaseValues CaseValues::parse(const std::string& text, const std::string& name,
     for (const auto& s : sets) {
         const auto eq = s.find('=');
         if (eq == std::string::npos)
-            throw CaseError("--set '" + s + "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
+            throw CaseError("--set '" + s +
+                            "': expected KEY=VALUE, e.g. --set pad.stiffness=60kN/mm");
         cv.set(trim(s.substr(0, eq)), trim(s.substr(eq + 1)), "--set " + s);
     }
     cv.check_required();
@@ -154,7 +178,8 @@ void CaseValues::validate_entry(const KeySpec& spec, const Entry& e) const {
         case Kind::List: {
             const auto items = split_list(e.text);
             if (items.empty() || (items.size() == 1 && items[0].empty()))
-                throw std::invalid_argument("expected a comma-separated list of " + describe(spec.dim));
+                throw std::invalid_argument("expected a comma-separated list of " +
+                                            describe(spec.dim));
             for (const auto& it : items) parse_number(spec, it);
             break;
         }
@@ -205,7 +230,9 @@ const Entry* CaseValues::entry(const std::string& key) const {
     return it == entries_.end() || it->second.empty() ? nullptr : &it->second.back();
 }
 
-bool CaseValues::is_set(const std::string& key) const { return entry(key) != nullptr; }
+bool CaseValues::is_set(const std::string& key) const {
+    return entry(key) != nullptr;
+}
 
 std::string CaseValues::origin(const std::string& key) const {
     const Entry* e = entry(key);

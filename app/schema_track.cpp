@@ -16,7 +16,8 @@ KeySpec num(std::string key, Dimension d, std::string unit, std::string def, dou
     return k;
 }
 KeySpec stiff(std::string key, std::string def, std::string help) {
-    KeySpec k = num(std::move(key), dim::stiffness, "N/m", std::move(def), 0, true, std::move(help));
+    KeySpec k =
+        num(std::move(key), dim::stiffness, "N/m", std::move(def), 0, true, std::move(help));
     k.rigid_ok = true;
     return k;
 }
@@ -51,12 +52,12 @@ void add_track_keys(std::vector<KeySpec>& keys) {
     keys.push_back(num("rail.I", dim::second_moment, "m^4", "preset", 0, true,
                        "second moment of area (vertical bending)"));
     keys.push_back(num("rail.A", dim::area, "m^2", "preset", 0, true, "cross-section area"));
-    keys.push_back(num("rail.mass", dim::mass_per_length, "kg/m", "preset", 0, true,
-                       "mass per length"));
+    keys.push_back(
+        num("rail.mass", dim::mass_per_length, "kg/m", "preset", 0, true, "mass per length"));
     keys.push_back(num("rail.W_foot", dim::section_modulus, "m^3", "preset", 0, true,
                        "section modulus to the rail foot (foot stress = M / W_foot)"));
-    keys.push_back(num("rail.G", dim::pressure, "Pa", "81GPa", 0, true,
-                       "shear modulus (Timoshenko rail)"));
+    keys.push_back(
+        num("rail.G", dim::pressure, "Pa", "81GPa", 0, true, "shear modulus (Timoshenko rail)"));
     {
         KeySpec k = num("rail.kappa", dim::none, "-", "0.4", 0, true,
                         "shear coefficient (Timoshenko rail); about 0.4 for a rail in vertical "
@@ -76,7 +77,7 @@ void add_track_keys(std::vector<KeySpec>& keys) {
     keys.push_back(num("pad.damping", dim::damping, "N s/m", "0", 0, false, "rail pad damping"));
 
     keys.push_back(num("sleeper.spacing", dim::length, "m", "", 0, true, "sleeper spacing"));
-    keys.push_back(num("sleeper.mass", dim::mass, "kg", "145", 0, false,
+    keys.push_back(num("sleeper.mass", dim::mass, "kg", "145", 0, true,
                        "sleeper mass per rail seat (half the sleeper); default: half a B70 "
                        "monoblock (290 kg)"));
     keys.push_back(stiff("sleeper.stiffness", "rigid",
@@ -97,8 +98,8 @@ void add_track_keys(std::vector<KeySpec>& keys) {
                        "shear damping between neighbouring ballast masses"));
 
     keys.push_back(stiff("subgrade.stiffness", "rigid", "subgrade stiffness per rail seat"));
-    keys.push_back(num("subgrade.damping", dim::damping, "N s/m", "0", 0, false,
-                       "subgrade damping"));
+    keys.push_back(
+        num("subgrade.damping", dim::damping, "N s/m", "0", 0, false, "subgrade damping"));
 
     {
         KeySpec k = num("track.sleepers", dim::none, "-", "auto", 2, false,
@@ -117,8 +118,8 @@ void add_track_keys(std::vector<KeySpec>& keys) {
     keys.push_back(choice("track.foundation", {"discrete", "continuous"}, "discrete",
                           "discrete sleeper supports, or a continuous Winkler foundation "
                           "(verification against Hetenyi)"));
-    keys.push_back(num("track.foundation_modulus", dim::modulus_per_length, "N/m^2", "smeared",
-                       0, true,
+    keys.push_back(num("track.foundation_modulus", dim::modulus_per_length, "N/m^2", "smeared", 0,
+                       true,
                        "continuous foundation modulus; `smeared`: the support stack's series "
                        "stiffness / spacing (Zimmermann)"));
     keys.push_back(num("track.foundation_damping", dim::damping_per_length, "N s/m^2", "0", 0,

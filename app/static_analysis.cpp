@@ -15,6 +15,15 @@
 
 namespace trackdyn::app {
 
+namespace {
+// A number for a message: 6 significant digits, no trailing zeros ("3.6", not "3.600000").
+std::string num_text(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+} // namespace
+
 StaticReport analyse_static(const CaseValues& cv) {
     StaticReport r;
     r.loads = cv.list("static.wheel_loads");
@@ -35,7 +44,10 @@ StaticReport analyse_static(const CaseValues& cv) {
     const double EI = t.rail.EI();
     r.share = fem::sleeper_load_share(EI, r.rho_total, t.spacing);
     r.h_track = fem::h_track(EI, r.rho_total, t.spacing);
-    const fem::Zimmermann zim(EI, r.rho_total, t.spacing);
+    // Zimmermann beside the FE model: the stack smeared over the spacing, or, on a continuous
+    // foundation, the modulus the FE model actually stands on (track.foundation_modulus).
+    const double kd_zim = t.continuous() ? t.continuous_k * t.spacing : r.rho_total;
+    const fem::Zimmermann zim(EI, kd_zim, t.spacing);
     r.beta = zim.beta();
 
     // Loads on the track, and the decay-length check: a load nearer an end than 2 pi / beta
@@ -46,16 +58,16 @@ StaticReport analyse_static(const CaseValues& cv) {
     for (std::size_t i = 0; i < r.loads.size(); ++i) {
         const double x = xc + r.positions[i];
         if (x < 0 || x > L)
-            throw CaseError(cv.where("static.positions") + "position " +
-                            std::to_string(r.positions[i]) + " m is off the track (the track reaches " +
-                            std::to_string(-xc) + " to " + std::to_string(L - xc) +
-                            " m from the centre sleeper)");
+            throw CaseError(cv.where("static.positions") + "position " + num_text(r.positions[i]) +
+                            " m is off the track (the track reaches " + num_text(-xc) + " to " +
+                            num_text(L - xc) + " m from the centre sleeper)");
         if (std::min(x, L - x) < decay)
-            throw CaseError(cv.where("track.sleepers") + "the track is too short for the load's "
-                            "decay length: the load at " + std::to_string(r.positions[i]) +
-                            " m is " + std::to_string(std::min(x, L - x)) +
-                            " m from an end, and needs at least 2 pi / beta = " +
-                            std::to_string(decay) + " m (use more sleepers, or auto)");
+            throw CaseError(cv.where("track.sleepers") +
+                            "the track is too short for the load's "
+                            "decay length: the load at " +
+                            num_text(r.positions[i]) + " m is " + num_text(std::min(x, L - x)) +
+                            " m from an end, and needs at least 2 pi / beta = " + num_text(decay) +
+                            " m (use more sleepers, or auto)");
         loads.push_back({x, r.loads[i]});
     }
     std::vector<fem::AxleLoad> zloads = loads;
@@ -70,11 +82,13 @@ StaticReport analyse_static(const CaseValues& cv) {
     for (int n = 0; n < model.rail_nodes(); ++n) xs.push_back(model.node_x(n));
     for (const auto& l : loads) xs.push_back(l.x);
     std::sort(xs.begin(), xs.end());
-    xs.erase(std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end(),
+                         [](double a, double b) { return std::abs(a - b) < 1e-9; }),
+             xs.end());
     const double W = t.rail.W_foot;
     for (double x : xs) {
-        LinePoint p{x - xc, sol.deflection(x), sol.moment(x), 0, zim.deflection(x, zloads),
-                    zim.moment(x, zloads)};
+        LinePoint p{x - xc, sol.deflection(x),         sol.moment(x),
+                    0,      zim.deflection(x, zloads), zim.moment(x, zloads)};
         p.stress = p.M / W;
         r.line.push_back(p);
         r.fe.deflection_max = std::max(r.fe.deflection_max, p.w);
@@ -92,8 +106,12 @@ StaticReport analyse_static(const CaseValues& cv) {
     for (int j = 0; j < nsl; ++j) {
         const auto f = sol.support(j);
         const double area = cv.number("sleeper.bearing_area");
-        SleeperRow row{j - centre_sleeper(t), model.sleeper_x(j) - xc, f.pad, f.ballast,
-                       f.ballast / area, zim.seat_reaction(model.sleeper_x(j), zloads)};
+        SleeperRow row{j - centre_sleeper(t),
+                       model.sleeper_x(j) - xc,
+                       f.pad,
+                       f.ballast,
+                       f.ballast / area,
+                       zim.seat_reaction(model.sleeper_x(j), zloads)};
         r.sleepers.push_back(row);
         if (f.pad > r.fe.seat_load_max) {
             r.fe.seat_load_max = f.pad;
@@ -118,7 +136,9 @@ StaticReport analyse_static(const CaseValues& cv) {
 }
 
 namespace {
-double rel(double fe, double z) { return z != 0 ? fe / z - 1 : 0; }
+double rel(double fe, double z) {
+    return z != 0 ? fe / z - 1 : 0;
+}
 
 nlohmann::json figures(const StaticFigures& f, bool discrete) {
     nlohmann::json j = {{"deflection_max_m", f.deflection_max},
@@ -152,7 +172,8 @@ nlohmann::json static_summary(const StaticReport& r, const CaseValues& cv) {
     nlohmann::json d = {{"deflection_max", rel(r.fe.deflection_max, r.zim.deflection_max)},
                         {"track_stiffness", rel(r.fe.track_stiffness, r.zim.track_stiffness)},
                         {"moment_max", rel(r.fe.moment_max, r.zim.moment_max)}};
-    if (discrete) d["sleeper_reaction_max"] = rel(r.fe.sleeper_reaction_max, r.zim.sleeper_reaction_max);
+    if (discrete)
+        d["sleeper_reaction_max"] = rel(r.fe.sleeper_reaction_max, r.zim.sleeper_reaction_max);
     j["relative_difference"] = d;
     j["semi_static"] = {{"Q_alpha_N", r.q_alpha}, {"sleeper_reaction_2b_N", r.reaction_2b}};
     j["loads_N"] = r.loads;
@@ -164,13 +185,15 @@ void print_static(const StaticReport& r, const CaseValues& cv, std::ostream& out
     const auto& t = r.track;
     char buf[256];
     out << "trackdyn static: " << cv.file() << "\n";
-    std::snprintf(buf, sizeof buf,
-                  "track: %s %s rail, %.3f m spacing, %d sleepers (%.1f m), %d elements per bay, %d DOF\n",
-                  cv.text("rail.preset").c_str(), t.rail.timoshenko ? "Timoshenko" : "Euler-Bernoulli",
-                  t.spacing, t.sleepers, t.length(), t.elements_per_bay, r.dofs);
+    std::snprintf(
+        buf, sizeof buf,
+        "track: %s %s rail, %.3f m spacing, %d sleepers (%.1f m), %d elements per bay, %d DOF\n",
+        cv.text("rail.preset").c_str(), t.rail.timoshenko ? "Timoshenko" : "Euler-Bernoulli",
+        t.spacing, t.sleepers, t.length(), t.elements_per_bay, r.dofs);
     out << buf;
     if (t.continuous()) {
-        std::snprintf(buf, sizeof buf, "foundation: continuous Winkler, k = %.4g MN/m^2\n", t.continuous_k / 1e6);
+        std::snprintf(buf, sizeof buf, "foundation: continuous Winkler, k = %.4g MN/m^2\n",
+                      t.continuous_k / 1e6);
         out << buf;
     }
     std::snprintf(buf, sizeof buf,
@@ -182,8 +205,8 @@ void print_static(const StaticReport& r, const CaseValues& cv, std::ostream& out
     const bool discrete = !t.continuous();
     out << "                                 FE    Zimmermann    FE/Z - 1\n";
     auto row = [&](const char* name, double fe, double z, double scale) {
-        std::snprintf(buf, sizeof buf, "%-26s %10.4g  %10.4g   %+8.2f %%\n", name, fe * scale, z * scale,
-                      100 * rel(fe, z));
+        std::snprintf(buf, sizeof buf, "%-26s %10.4g  %10.4g   %+8.2f %%\n", name, fe * scale,
+                      z * scale, 100 * rel(fe, z));
         out << buf;
     };
     row("max rail deflection [mm]", r.fe.deflection_max, r.zim.deflection_max, 1e3);
@@ -192,15 +215,18 @@ void print_static(const StaticReport& r, const CaseValues& cv, std::ostream& out
     row("max rail-foot stress [MPa]", r.fe.foot_stress_max, r.zim.foot_stress_max, 1e-6);
     if (discrete) {
         row("max rail-seat load [kN]", r.fe.seat_load_max, r.zim.seat_load_max, 1e-3);
-        row("max sleeper reaction [kN]", r.fe.sleeper_reaction_max, r.zim.sleeper_reaction_max, 1e-3);
-        row("max ballast pressure [kPa]", r.fe.ballast_pressure_max, r.zim.ballast_pressure_max, 1e-3);
+        row("max sleeper reaction [kN]", r.fe.sleeper_reaction_max, r.zim.sleeper_reaction_max,
+            1e-3);
+        row("max ballast pressure [kPa]", r.fe.ballast_pressure_max, r.zim.ballast_pressure_max,
+            1e-3);
         out << "\nmost loaded sleeper and its neighbours (c = centre sleeper):\n"
-            << "  sleeper     x [m]   rail seat [kN]   ballast [kN]   pressure [kPa]   Zimmermann R [kN]\n";
+            << "  sleeper     x [m]   rail seat [kN]   ballast [kN]   pressure [kPa]   Zimmermann "
+               "R [kN]\n";
         const int m = r.fe.sleeper_max;
         for (int j = std::max(0, m - 2); j <= std::min(t.sleepers - 1, m + 2); ++j) {
             const auto& s = r.sleepers[j];
-            std::snprintf(buf, sizeof buf, "  c%+-6d %9.3f %14.3f %14.3f %16.2f %18.3f\n", s.index, s.x,
-                          s.pad / 1e3, s.ballast / 1e3, s.pressure / 1e3, s.zimmermann / 1e3);
+            std::snprintf(buf, sizeof buf, "  c%+-6d %9.3f %14.3f %14.3f %16.2f %18.3f\n", s.index,
+                          s.x, s.pad / 1e3, s.ballast / 1e3, s.pressure / 1e3, s.zimmermann / 1e3);
             out << buf;
         }
     }
@@ -216,8 +242,11 @@ void write_static(const StaticReport& r, const CaseValues& cv, const std::string
     std::ostringstream line, sl, used;
     line << std::setprecision(10) << "x_m,w_m,M_Nm,foot_stress_Pa,w_zimmermann_m,M_zimmermann_Nm\n";
     for (const auto& p : r.line)
-        line << p.x << "," << p.w << "," << p.M << "," << p.stress << "," << p.w_z << "," << p.M_z << "\n";
-    sl << std::setprecision(10) << "sleeper,x_m,rail_seat_load_N,ballast_force_N,ballast_pressure_Pa,zimmermann_reaction_N\n";
+        line << p.x << "," << p.w << "," << p.M << "," << p.stress << "," << p.w_z << "," << p.M_z
+             << "\n";
+    sl << std::setprecision(10)
+       << "sleeper,x_m,rail_seat_load_N,ballast_force_N,ballast_pressure_Pa,zimmermann_reaction_"
+          "N\n";
     for (const auto& s : r.sleepers)
         sl << s.index << "," << s.x << "," << s.pad << "," << s.ballast << "," << s.pressure << ","
            << s.zimmermann << "\n";
@@ -227,14 +256,19 @@ void write_static(const StaticReport& r, const CaseValues& cv, const std::string
     if (!r.sleepers.empty()) write_atomic(dir + "/sleepers.csv", sl.str());
     write_atomic(dir + "/case_used.ini", used.str());
     write_json(dir + "/summary.json", static_summary(r, cv));
-    const double span = 6.0 / r.beta + (r.positions.empty() ? 0 : *std::max_element(r.positions.begin(), r.positions.end()));
-    const double lo = (r.positions.empty() ? 0 : *std::min_element(r.positions.begin(), r.positions.end())) - 6.0 / r.beta;
+    const double span =
+        6.0 / r.beta +
+        (r.positions.empty() ? 0 : *std::max_element(r.positions.begin(), r.positions.end()));
+    const double lo =
+        (r.positions.empty() ? 0 : *std::min_element(r.positions.begin(), r.positions.end())) -
+        6.0 / r.beta;
     std::ostringstream gp;
     gp << "set datafile separator ','\nset key top right\nset grid\n"
        << "set xlabel 'x from the centre sleeper [m]'\nset ylabel 'rail deflection [mm], down +'\n"
        << "set yrange [*:*] reverse\nset xrange [" << lo << ":" << span << "]\n"
        << "set title 'Static rail deflection: FE and Zimmermann'\n"
-       << "plot '" << dir << "/deflection.csv' every ::1 using 1:($2*1000) with lines lw 2 title 'FE', "
+       << "plot '" << dir
+       << "/deflection.csv' every ::1 using 1:($2*1000) with lines lw 2 title 'FE', "
        << "'' every ::1 using 1:($5*1000) with lines dt 2 lw 2 title 'Zimmermann'\n";
     plot_png(dir + "/deflection.png", gp.str());
 }
@@ -246,7 +280,8 @@ int cmd_static(const Args& args, std::ostream& out, std::ostream&) {
     print_static(r, cv, out);
     if (!a.out_dir.empty()) {
         write_static(r, cv, a.out_dir);
-        out << "\nwritten: " << a.out_dir << "/{summary.json, deflection.csv, sleepers.csv, case_used.ini, deflection.png}\n";
+        out << "\nwritten: " << a.out_dir
+            << "/{summary.json, deflection.csv, sleepers.csv, case_used.ini, deflection.png}\n";
     }
     return 0;
 }
