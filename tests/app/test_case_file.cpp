@@ -51,7 +51,7 @@ TEST_CASE("a case file is read into SI values with defaults and origins", "[app]
     CHECK_THAT(cv.where("pad.stiffness"), Contains("t.ini:3: pad.stiffness = '60kN/mm'"));
 }
 
-TEST_CASE("--set overrides a key and is named in messages", "[app]") {
+TEST_CASE("overrides by --set replace a key and are named in messages", "[app]") {
     const CaseValues cv =
         CaseValues::parse(minimal, "t.ini", {"pad.stiffness=45kN/mm", "track.sleepers = 81"});
     CHECK(cv.number("pad.stiffness") == Approx(45e6).epsilon(1e-15));
