@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -47,6 +48,26 @@ std::multimap<std::string, int> key_lines(const std::string& text) {
     return lines;
 }
 
+std::string num_text(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+// Boost reports a malformed line by its text only: find its number for the message.
+int bad_line(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+        if (t[0] == '[' ? t.back() != ']' : t.find('=') == std::string::npos) return n;
+    }
+    return 0;
+}
+
 bool is_word_default(const std::string& s) {
     return s == "preset" || s == "auto" || s == "smeared" || s == "-";
 }
@@ -72,7 +93,7 @@ double parse_number(const KeySpec& spec, const std::string& text) {
     if (spec.rigid_ok && (text == "rigid" || text == "inf")) return INFINITY;
     double v = parse_value(text, spec.dim);
     if (v < spec.lo || (spec.lo_open && v == spec.lo) || v > spec.hi)
-        throw std::invalid_argument("value " + std::to_string(v) + " " + spec.unit +
+        throw std::invalid_argument("value " + num_text(v) + " " + spec.unit +
                                     " is out of range: expected " + range_message(spec) +
                                     (spec.rigid_ok ? " (or rigid)" : ""));
     return v;
@@ -113,7 +134,9 @@ void CaseValues::read(const std::string& text, const std::string& name, int dept
         po::options_description none;
         parsed = po::parse_config_file(in, none, /*allow_unregistered=*/true);
     } catch (const po::error& e) {
-        throw CaseError(name + ": " + e.what());
+        const int line = bad_line(text);
+        throw CaseError(name + (line ? ":" + std::to_string(line) : std::string()) + ": " +
+                        e.what() + " (expected 'key = value', '[section]' or a # comment)");
     }
     std::map<std::string, int> own; // keys given in this file
     for (const auto& opt : parsed.options) {

@@ -77,7 +77,7 @@ void add_track_keys(std::vector<KeySpec>& keys) {
     keys.push_back(num("pad.damping", dim::damping, "N s/m", "0", 0, false, "rail pad damping"));
 
     keys.push_back(num("sleeper.spacing", dim::length, "m", "", 0, true, "sleeper spacing"));
-    keys.push_back(num("sleeper.mass", dim::mass, "kg", "145", 0, false,
+    keys.push_back(num("sleeper.mass", dim::mass, "kg", "145", 0, true,
                        "sleeper mass per rail seat (half the sleeper); default: half a B70 "
                        "monoblock (290 kg)"));
     keys.push_back(stiff("sleeper.stiffness", "rigid",

@@ -15,6 +15,15 @@
 
 namespace trackdyn::app {
 
+namespace {
+// A number for a message: 6 significant digits, no trailing zeros ("3.6", not "3.600000").
+std::string num_text(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+} // namespace
+
 StaticReport analyse_static(const CaseValues& cv) {
     StaticReport r;
     r.loads = cv.list("static.wheel_loads");
@@ -35,7 +44,10 @@ StaticReport analyse_static(const CaseValues& cv) {
     const double EI = t.rail.EI();
     r.share = fem::sleeper_load_share(EI, r.rho_total, t.spacing);
     r.h_track = fem::h_track(EI, r.rho_total, t.spacing);
-    const fem::Zimmermann zim(EI, r.rho_total, t.spacing);
+    // Zimmermann beside the FE model: the stack smeared over the spacing, or, on a continuous
+    // foundation, the modulus the FE model actually stands on (track.foundation_modulus).
+    const double kd_zim = t.continuous() ? t.continuous_k * t.spacing : r.rho_total;
+    const fem::Zimmermann zim(EI, kd_zim, t.spacing);
     r.beta = zim.beta();
 
     // Loads on the track, and the decay-length check: a load nearer an end than 2 pi / beta
@@ -46,18 +58,16 @@ StaticReport analyse_static(const CaseValues& cv) {
     for (std::size_t i = 0; i < r.loads.size(); ++i) {
         const double x = xc + r.positions[i];
         if (x < 0 || x > L)
-            throw CaseError(cv.where("static.positions") + "position " +
-                            std::to_string(r.positions[i]) +
-                            " m is off the track (the track reaches " + std::to_string(-xc) +
-                            " to " + std::to_string(L - xc) + " m from the centre sleeper)");
+            throw CaseError(cv.where("static.positions") + "position " + num_text(r.positions[i]) +
+                            " m is off the track (the track reaches " + num_text(-xc) + " to " +
+                            num_text(L - xc) + " m from the centre sleeper)");
         if (std::min(x, L - x) < decay)
-            throw CaseError(
-                cv.where("track.sleepers") +
-                "the track is too short for the load's "
-                "decay length: the load at " +
-                std::to_string(r.positions[i]) + " m is " + std::to_string(std::min(x, L - x)) +
-                " m from an end, and needs at least 2 pi / beta = " + std::to_string(decay) +
-                " m (use more sleepers, or auto)");
+            throw CaseError(cv.where("track.sleepers") +
+                            "the track is too short for the load's "
+                            "decay length: the load at " +
+                            num_text(r.positions[i]) + " m is " + num_text(std::min(x, L - x)) +
+                            " m from an end, and needs at least 2 pi / beta = " + num_text(decay) +
+                            " m (use more sleepers, or auto)");
         loads.push_back({x, r.loads[i]});
     }
     std::vector<fem::AxleLoad> zloads = loads;

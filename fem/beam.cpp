@@ -1,5 +1,8 @@
 #include "fem/beam.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace trackdyn::fem {
 
 Mat4 eb_stiffness(double EI, double L) {
@@ -67,6 +70,25 @@ Mat4 timoshenko_mass(double m, double rhoI, double EI, double kGA, double L) {
         r12, r24, -r12, r22;
     const double d = (1 + p) * (1 + p);
     return t * (m * L / d) + r * (rhoI / (d * L));
+}
+
+double clamped_point_load_w(double s, double sp, double L, double EI, double kGA) {
+    // Cantilever clamped at 0: deflection at x from a unit force at c (bending plus shear; the
+    // shear strain V / kGA adds to the slope left of c only) and the section rotation at the tip.
+    const double shear_flex = std::isinf(kGA) ? 0.0 : 1.0 / kGA;
+    auto w_force = [&](double x, double c) {
+        const double bend =
+            x <= c ? x * x * (3 * c - x) / (6 * EI) : c * c * (3 * x - c) / (6 * EI);
+        return bend + std::min(x, c) * shear_flex;
+    };
+    // The clamp at L: an end force F and couple C (conjugate to w and theta) that cancel the tip
+    // deflection and rotation of the load: [f_ww f_wt; f_wt f_tt] [F; C] = -[w_P; t_P].
+    const double fww = w_force(L, L), fwt = L * L / (2 * EI), ftt = L / EI;
+    const double wP = w_force(L, sp), tP = sp * sp / (2 * EI);
+    const double det = fww * ftt - fwt * fwt;
+    const double F = -(ftt * wP - fwt * tP) / det;
+    const double C = -(fww * tP - fwt * wP) / det;
+    return w_force(s, sp) + F * w_force(s, L) + C * s * s / (2 * EI);
 }
 
 Vec4 shape_w(double xi, double L, double phi) {

@@ -1,7 +1,9 @@
 #include "solver/statics.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace trackdyn::solver {
@@ -28,6 +30,16 @@ double StaticSolution::deflection(double x) const {
     const auto n = model_->shape(p);
     double w = 0;
     for (int i = 0; i < 4; ++i) w += n[i] * u_[d[i]];
+    // A load inside this element bends it between the nodes: add the clamped-element solution,
+    // so that w is exact for discrete supports (the interpolation alone misses up to a few %).
+    const auto& rail = model_->spec().rail;
+    const double kGA = rail.timoshenko ? rail.kGA() : std::numeric_limits<double>::infinity();
+    const double L = model_->element_length(), x0 = model_->node_x(p.element);
+    for (const auto& l : loads_) {
+        if (model_->locate(l.x).element != p.element) continue;
+        w += l.P *
+             fem::clamped_point_load_w(p.xi * L, std::clamp(l.x - x0, 0.0, L), L, rail.EI(), kGA);
+    }
     return w;
 }
 
