@@ -14,17 +14,23 @@ namespace trackdyn::app {
 namespace {
 const std::vector<Command> g_commands = {
     {"static", "static response of the track under wheel loads, FE beside Zimmermann", cmd_static},
+    {"receptance", "track receptance, resonances, dynamic stiffness, decay rate, pad comparison",
+     cmd_receptance},
     {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
 };
 
 void usage(std::ostream& out) {
     out << "usage: trackdyn COMMAND [options]\n\ncommands:\n";
-    for (const auto& c : commands()) out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary << "\n";
+    for (const auto& c : commands())
+        out << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << c.summary
+            << "\n";
     out << "\n`trackdyn COMMAND --help` for a command's options; docs/ for the manual.\n";
 }
 } // namespace
 
-const std::vector<Command>& commands() { return g_commands; }
+const std::vector<Command>& commands() {
+    return g_commands;
+}
 
 CaseArgs parse_case_args(const Args& args, const std::string& command) {
     CaseArgs a;
@@ -48,12 +54,14 @@ CaseArgs parse_case_args(const Args& args, const std::string& command) {
     a.quiet = vm.count("quiet") > 0;
     if (a.help) {
         std::ostringstream o;
-        o << "usage: trackdyn " << command << " CASE.ini [--out DIR] [--set KEY=VALUE ...]\n" << opts;
+        o << "usage: trackdyn " << command << " CASE.ini [--out DIR] [--set KEY=VALUE ...]\n"
+          << opts;
         throw std::invalid_argument("HELP:" + o.str());
     }
     if (a.case_file.empty())
-        throw std::invalid_argument("trackdyn " + command + ": no case file given (usage: trackdyn " +
-                                    command + " CASE.ini [--out DIR] [--set KEY=VALUE])");
+        throw std::invalid_argument("trackdyn " + command +
+                                    ": no case file given (usage: trackdyn " + command +
+                                    " CASE.ini [--out DIR] [--set KEY=VALUE])");
     return a;
 }
 

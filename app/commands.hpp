@@ -31,6 +31,7 @@ struct CaseArgs {
 CaseArgs parse_case_args(const Args& args, const std::string& command);
 
 int cmd_static(const Args& args, std::ostream& out, std::ostream& err);
+int cmd_receptance(const Args& args, std::ostream& out, std::ostream& err);
 int cmd_keys(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace trackdyn::app

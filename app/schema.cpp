@@ -10,6 +10,7 @@ std::vector<KeySpec> build_schema() {
     std::vector<KeySpec> keys;
     add_track_keys(keys);
     add_static_keys(keys);
+    add_receptance_keys(keys);
     return keys;
 }
 
@@ -46,7 +47,9 @@ std::string range_text(const KeySpec& k) {
 // Immutable after static initialisation; nothing runs before main() that reads it.
 const std::vector<KeySpec> g_schema = build_schema();
 
-const std::vector<KeySpec>& schema() { return g_schema; }
+const std::vector<KeySpec>& schema() {
+    return g_schema;
+}
 
 const KeySpec* find_key(const std::string& key) {
     for (const auto& k : schema())
@@ -79,9 +82,11 @@ std::string schema_markdown() {
         const std::string sec = k.key.substr(0, dot);
         if (sec != section) {
             section = sec;
-            o << "\n### [" << sec << "]\n\n| key | unit | default | valid | meaning |\n|---|---|---|---|---|\n";
+            o << "\n### [" << sec
+              << "]\n\n| key | unit | default | valid | meaning |\n|---|---|---|---|---|\n";
         }
-        std::string def = k.def.empty() ? "**required**" : (k.def == "-" ? "unset" : "`" + k.def + "`");
+        std::string def =
+            k.def.empty() ? "**required**" : (k.def == "-" ? "unset" : "`" + k.def + "`");
         o << "| `" << k.key << "` | " << (k.unit.empty() ? "-" : k.unit) << " | " << def << " | "
           << range_text(k) << " | " << k.help << " |\n";
     }

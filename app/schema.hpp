@@ -23,12 +23,12 @@ struct KeySpec {
     std::string key; // "section.name"
     Kind kind = Kind::Number;
     Dimension dim = dim::none;
-    std::string unit;         // unit shown in docs and messages ("kN/mm")
-    std::string def;          // default as text; "" means required, "-" means optional/unset
+    std::string unit; // unit shown in docs and messages ("kN/mm")
+    std::string def;  // default as text; "" means required, "-" means optional/unset
     double lo = -std::numeric_limits<double>::infinity();
     double hi = std::numeric_limits<double>::infinity();
-    bool lo_open = false;     // value must be > lo (instead of >= lo)
-    bool rigid_ok = false;    // the word "rigid" is accepted (an infinitely stiff layer)
+    bool lo_open = false;  // value must be > lo (instead of >= lo)
+    bool rigid_ok = false; // the word "rigid" is accepted (an infinitely stiff layer)
     std::vector<std::string> choices;
     std::string help;
 };
@@ -43,5 +43,7 @@ std::string schema_markdown();
 // Schema parts, one per feature area (kept in separate files so features grow independently).
 void add_track_keys(std::vector<KeySpec>& keys);
 void add_static_keys(std::vector<KeySpec>& keys);
+// Loss factors (inserted into their sections) and the [receptance] section.
+void add_receptance_keys(std::vector<KeySpec>& keys);
 
 } // namespace trackdyn::app

@@ -38,6 +38,17 @@ Kelvin kelvin_series(std::initializer_list<Kelvin> parts) {
 double SupportStack::upper_c() const {
     return kelvin_series({{rail_k, 0}, {pad_k, pad_c}}).c;
 }
+// eta k of layers in series: the dashpot rule above with c_i replaced by eta_i k_i.
+double SupportStack::upper_h() const {
+    return kelvin_series({{rail_k, 0}, {pad_k, pad_eta * pad_k}}).c;
+}
+double SupportStack::lower_h() const {
+    if (has_ballast_node())
+        return kelvin_series({{sleeper_k, 0}, {ballast_k, ballast_eta * ballast_k}}).c;
+    return kelvin_series(
+               {{sleeper_k, 0}, {ballast_k, ballast_eta * ballast_k}, {subgrade_k, subgrade_h()}})
+        .c;
+}
 double SupportStack::lower_k() const {
     if (has_ballast_node()) return series({sleeper_k, ballast_k});
     return series({sleeper_k, ballast_k, subgrade_k});
@@ -56,6 +67,10 @@ TrackModel::TrackModel(TrackSpec spec) : spec_(std::move(spec)) {
         throw std::invalid_argument("rail E and I must be > 0");
     if (!s.continuous() && static_cast<int>(s.supports.size()) != s.sleepers)
         throw std::invalid_argument("one support stack per sleeper is required");
+    if (!(s.rail.loss_factor >= 0)) throw std::invalid_argument("rail loss factor must be >= 0");
+    for (const auto& st : s.supports)
+        if (!(st.pad_eta >= 0 && st.ballast_eta >= 0 && st.subgrade_eta >= 0))
+            throw std::invalid_argument("support loss factors must be >= 0");
     if (s.rail.timoshenko && !(s.rail.kGA() > 0))
         throw std::invalid_argument("Timoshenko rail needs kappa G A > 0");
 
@@ -119,43 +134,46 @@ void TrackModel::assemble(const Inserter& add) const {
         add(Matrix::K, d, ke + kf);
         add(Matrix::M, d, me);
         if (rail_damped || s.continuous_c != 0) add(Matrix::C, d, ce + cf);
+        if (s.rail.loss_factor != 0) add(Matrix::H, d, s.rail.loss_factor * ke);
     }
     if (s.continuous()) return;
 
     // A two-node Kelvin element between DOFs a and b (b < 0: ground).
-    auto link = [&](int a, int b, double k, double c) {
+    auto link = [&](int a, int b, double k, double c, double h) {
         Eigen::Matrix2d unit;
         unit << 1, -1, -1, 1;
         if (b < 0) {
             const int one[1] = {a};
             add(Matrix::K, one, Eigen::Matrix<double, 1, 1>(k));
             if (c != 0) add(Matrix::C, one, Eigen::Matrix<double, 1, 1>(c));
+            if (h != 0) add(Matrix::H, one, Eigen::Matrix<double, 1, 1>(h));
             return;
         }
         const int two[2] = {a, b};
         add(Matrix::K, two, k * unit);
         if (c != 0) add(Matrix::C, two, c * unit);
+        if (h != 0) add(Matrix::H, two, h * unit);
     };
     for (int j = 0; j < s.sleepers; ++j) {
         const auto& st = s.supports[j];
         const int r = w_dof(sleeper_node(j)), sl = sleeper_dof_[j], b = ballast_dof_[j];
-        link(r, sl, st.upper_k(), st.upper_c());
+        link(r, sl, st.upper_k(), st.upper_c(), st.upper_h());
         const int one[1] = {sl};
         add(Matrix::M, one, Eigen::Matrix<double, 1, 1>(st.sleeper_m));
-        link(sl, b, st.lower_k(), st.lower_c());
+        link(sl, b, st.lower_k(), st.lower_c(), st.lower_h());
         if (b >= 0) {
             const int oneb[1] = {b};
             add(Matrix::M, oneb, Eigen::Matrix<double, 1, 1>(st.ballast_m));
-            link(b, -1, st.subgrade_k, st.subgrade_c);
+            link(b, -1, st.subgrade_k, st.subgrade_c, st.subgrade_h());
             const int nb = j + 1 < s.sleepers ? ballast_dof_[j + 1] : -1;
             if (nb >= 0 && (st.shear_k != 0 || st.shear_c != 0))
-                link(b, nb, st.shear_k, st.shear_c);
+                link(b, nb, st.shear_k, st.shear_c, 0.0);
         }
     }
 }
 
 SparseSystem assemble_sparse(const TrackModel& model) {
-    std::vector<Eigen::Triplet<double>> t[3];
+    std::vector<Eigen::Triplet<double>> t[4];
     model.assemble([&](Matrix which, std::span<const int> dofs,
                        const Eigen::Ref<const Eigen::MatrixXd>& block) {
         auto& list = t[static_cast<int>(which)];
@@ -165,8 +183,8 @@ SparseSystem assemble_sparse(const TrackModel& model) {
     });
     SparseSystem sys;
     const int n = model.dofs();
-    Eigen::SparseMatrix<double>* mats[3] = {&sys.M, &sys.C, &sys.K};
-    for (int w = 0; w < 3; ++w) {
+    Eigen::SparseMatrix<double>* mats[4] = {&sys.M, &sys.C, &sys.K, &sys.H};
+    for (int w = 0; w < 4; ++w) {
         mats[w]->resize(n, n);
         mats[w]->setFromTriplets(t[w].begin(), t[w].end());
         mats[w]->makeCompressed();

@@ -22,16 +22,18 @@ inline constexpr double rigid = std::numeric_limits<double>::infinity();
 double series(std::initializer_list<double> k);
 
 struct Rail {
-    double E = 210e9;           // Young's modulus [Pa]
-    double I = 3.055e-5;        // second moment of area [m^4]
-    double A = 7.686e-3;        // cross-section area [m^2]
-    double mass = 60.34;        // mass per length [kg/m]
-    double G = 81e9;            // shear modulus [Pa]
-    double kappa = 0.4;         // shear coefficient [-] (vertical bending of a rail: about 0.4)
-    double W_foot = 3.77e-4;    // section modulus to the foot [m^3]
-    bool timoshenko = false;    // Euler-Bernoulli when false
-    double rayleigh_mass = 0;   // rail damping C = a M + b K: a [1/s]
-    double rayleigh_stiff = 0;  // b [s]
+    double E = 210e9;          // Young's modulus [Pa]
+    double I = 3.055e-5;       // second moment of area [m^4]
+    double A = 7.686e-3;       // cross-section area [m^2]
+    double mass = 60.34;       // mass per length [kg/m]
+    double G = 81e9;           // shear modulus [Pa]
+    double kappa = 0.4;        // shear coefficient [-] (vertical bending of a rail: about 0.4)
+    double W_foot = 3.77e-4;   // section modulus to the foot [m^3]
+    bool timoshenko = false;   // Euler-Bernoulli when false
+    double rayleigh_mass = 0;  // rail damping C = a M + b K: a [1/s]
+    double rayleigh_stiff = 0; // b [s]
+    double loss_factor = 0;    // hysteretic loss factor of the rail, eta >= 0 [-]: H += eta K_rail
+                               // (frequency domain only; time-domain solvers ignore H)
     double EI() const { return E * I; }
     double kGA() const { return kappa * G * A; }
 };
@@ -49,11 +51,22 @@ struct SupportStack {
     double shear_k = 0;       // ballast shear coupling to the next ballast mass [N/m]
     double shear_c = 0;       // [N s/m]
     double subgrade_k = rigid; // [N/m]; rigid: the ballast stands on a rigid base
-    double subgrade_c = 0;    // [N s/m]
+    double subgrade_c = 0;     // [N s/m]
+    // Hysteretic loss factors eta >= 0 [-] of the layers (complex stiffness k (1 + i eta)). They
+    // enter the structural damping matrix H, which only frequency-domain solves use; default 0.
+    double pad_eta = 0;
+    double ballast_eta = 0;
+    double subgrade_eta = 0;
 
     // Upper Kelvin element (rail seat -> sleeper): rail compliance and pad in series.
     double upper_k() const { return series({rail_k, pad_k}); }
     double upper_c() const;
+    // Hysteretic parts eta k [N/m] of the upper and lower elements and of the subgrade; layers in
+    // series combine like the dashpots (to first order in eta, exact when the etas are equal).
+    double upper_h() const;
+    double lower_h() const;
+    double subgrade_h() const { return subgrade_k == rigid ? 0.0 : subgrade_eta * subgrade_k; }
+    bool hysteretic() const { return pad_eta != 0 || ballast_eta != 0 || subgrade_eta != 0; }
     bool has_ballast_node() const { return ballast_m > 0 && subgrade_k != rigid; }
     // Lower Kelvin element (sleeper -> ballast node, or -> ground when there is none).
     double lower_k() const;
@@ -64,9 +77,9 @@ struct SupportStack {
 
 struct TrackSpec {
     Rail rail;
-    double spacing = 0.6;       // sleeper spacing [m]
-    int sleepers = 101;         // number of sleepers; the rail runs from the first to the last
-    int elements_per_bay = 4;   // rail elements between two sleepers
+    double spacing = 0.6;     // sleeper spacing [m]
+    int sleepers = 101;       // number of sleepers; the rail runs from the first to the last
+    int elements_per_bay = 4; // rail elements between two sleepers
     std::vector<SupportStack> supports; // one per sleeper (size == sleepers)
     // Continuous (smeared) foundation instead of discrete sleepers: modulus [N/m^2] and damping
     // [N s/m^2]. Used when continuous_k > 0; then `supports` is ignored.
@@ -77,7 +90,10 @@ struct TrackSpec {
     double length() const { return spacing * (sleepers - 1); }
 };
 
-enum class Matrix { M, C, K };
+// H is the structural (hysteretic) damping matrix, sum eta_i K_i: the harmonic equation is
+// (K + i H + i w C - w^2 M) u = F. assemble() hands out H blocks only when some loss factor is
+// non-zero, so an inserter written for M, C, K alone sees nothing new on an undamped-H track.
+enum class Matrix { M, C, K, H };
 
 // Where a point on the rail lies: element index and parametric position xi in [0, 1].
 struct RailPoint {
@@ -101,7 +117,9 @@ public:
     int w_dof(int node) const { return node_dof_[node]; }
     int theta_dof(int node) const { return node_dof_[node] + 1; }
     int sleeper_dof(int s) const { return sleeper_dof_[s]; } // -1 for a continuous foundation
-    int ballast_dof(int s) const { return ballast_dof_[s]; } // -1 when the stack has no ballast node
+    int ballast_dof(int s) const {
+        return ballast_dof_[s];
+    } // -1 when the stack has no ballast node
     std::array<int, 4> element_dofs(int e) const {
         return {w_dof(e), theta_dof(e), w_dof(e + 1), theta_dof(e + 1)};
     }
@@ -130,6 +148,7 @@ private:
 
 struct SparseSystem {
     Eigen::SparseMatrix<double> M, C, K;
+    Eigen::SparseMatrix<double> H; // structural damping (all zero without loss factors)
 };
 SparseSystem assemble_sparse(const TrackModel& model);
 

@@ -1,0 +1,256 @@
+// `trackdyn receptance CASE.ini [--out DIR]`: prints the resonances, dynamic stiffness, decay
+// rate and pad comparison; writes CSV, summary.json, case_used.ini and log-log plots.
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "app/receptance_analysis.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+namespace trackdyn::app {
+
+namespace {
+using solver::cplx;
+
+double phase_deg(cplx h) {
+    return std::arg(h) * 180 / std::numbers::pi;
+}
+
+// Third-octave centres [Hz] of the decay-rate table (EN 15461 reports in third-octave bands).
+const double g_centres[] = {50,  63,  80,   100,  125,  160,  200,  250,  315,  400, 500,
+                            630, 800, 1000, 1250, 1600, 2000, 2500, 3150, 4000, 5000};
+
+// Linear interpolation in log f of y on the grid f; NaN outside.
+double at_frequency(const std::vector<double>& f, const std::vector<double>& y, double fc) {
+    if (fc < f.front() || fc > f.back()) return std::nan("");
+    std::size_t k = 1;
+    while (k + 1 < f.size() && f[k] < fc) ++k;
+    const double t = std::log(fc / f[k - 1]) / std::log(f[k] / f[k - 1]);
+    return y[k - 1] + t * (y[k] - y[k - 1]);
+}
+
+nlohmann::json resonances_json(const std::vector<solver::Resonance>& rs) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& x : rs)
+        a.push_back({{"name", x.name},
+                     {"frequency_Hz", x.frequency},
+                     {"receptance_m_per_N", x.receptance},
+                     {"point", x.where}});
+    return a;
+}
+
+const solver::Resonance* named(const std::vector<solver::Resonance>& rs, const std::string& n) {
+    for (const auto& x : rs)
+        if (x.name == n) return &x;
+    return nullptr;
+}
+
+void print_report(const ReceptanceReport& r, const CaseValues& cv, std::ostream& out) {
+    const auto& t = r.track;
+    char buf[320];
+    out << "trackdyn receptance: " << cv.file() << "\n";
+    std::snprintf(buf, sizeof buf,
+                  "track: %s %s rail, %.3f m spacing, %d sleepers (%.1f m), %d elements per bay "
+                  "(%.4f m), %d DOF\n",
+                  cv.text("rail.preset").c_str(),
+                  t.rail.timoshenko ? "Timoshenko" : "Euler-Bernoulli", t.spacing, t.sleepers,
+                  t.length(), t.elements_per_bay, r.element_length, r.dofs);
+    out << buf;
+    std::snprintf(buf, sizeof buf,
+                  "frequencies: %g to %g Hz, %zu points (%s); shortest bending wavelength %.3f m "
+                  "= %.1f elements\n\n",
+                  r.f.front(), r.f.back(), r.f.size(), r.log_grid ? "logarithmic" : "linear",
+                  r.shortest_wavelength, r.shortest_wavelength / r.element_length);
+    out << buf;
+    out << "resonances (x = centre sleeper, midspan = x + spacing/2):\n"
+        << "  name                        f [Hz]     |H| [m/N]   point\n";
+    for (const auto& x : r.resonances) {
+        std::snprintf(buf, sizeof buf, "  %-24s %9.1f   %11.4g   %s\n", x.name.c_str(), x.frequency,
+                      x.receptance, x.where.c_str());
+        out << buf;
+    }
+    if (r.resonances.empty()) out << "  (no peaks: the receptance is too heavily damped)\n";
+    if (!t.rail.timoshenko)
+        out << "  note: Euler-Bernoulli rail; the pinned-pinned frequency needs rail.model = "
+               "timoshenko (EB overestimates it by about 30 %)\n";
+
+    std::size_t kmin = 0;
+    for (std::size_t k = 0; k < r.f.size(); ++k)
+        if (1 / std::abs(r.sleeper[k]) < 1 / std::abs(r.sleeper[kmin])) kmin = k;
+    std::snprintf(buf, sizeof buf,
+                  "\ndynamic stiffness over a sleeper: %.2f kN/mm at %g Hz, minimum %.2f kN/mm at "
+                  "%.1f Hz; at midspan %.2f kN/mm at %g Hz\n",
+                  1e-6 / std::abs(r.sleeper.front()), r.f.front(), 1e-6 / std::abs(r.sleeper[kmin]),
+                  r.f[kmin], 1e-6 / std::abs(r.midspan.front()), r.f.front());
+    out << buf;
+
+    out << "\ndecay rate along the rail (EN 15461 style, midspan excitation, " << r.decay_x.size()
+        << " points to " << r.decay_x.back() << " m):\n  f [Hz]  ";
+    std::string row;
+    for (double fc : g_centres) {
+        const double dr = at_frequency(r.f, r.decay_rate, fc);
+        if (std::isnan(dr)) continue;
+        std::snprintf(buf, sizeof buf, "%7g", fc);
+        out << buf;
+        std::snprintf(buf, sizeof buf, "%7.2f", dr);
+        row += buf;
+    }
+    out << "\n  dB/m    " << row << "\n";
+
+    if (!r.pads.empty()) {
+        out << "\npad comparison (same track, every pad replaced):\n"
+            << "  pad [kN/mm]   on ballast [Hz]   rail on pads [Hz]   pinned-pinned [Hz]   "
+               "K_dyn(f_min) [kN/mm]\n";
+        for (const auto& p : r.pads) {
+            auto f_of = [&](const char* n) {
+                const auto* x = named(p.resonances, n);
+                return x ? x->frequency : std::nan("");
+            };
+            std::snprintf(buf, sizeof buf, "  %11.2f   %15.1f   %17.1f   %18.1f   %20.2f\n",
+                          p.pad_k / 1e6, f_of("whole track on ballast"), f_of("rail on pads"),
+                          f_of("pinned-pinned"), 1e-6 / std::abs(p.sleeper.front()));
+            out << buf;
+        }
+    }
+}
+
+nlohmann::json summary(const ReceptanceReport& r, const CaseValues& cv) {
+    nlohmann::json j;
+    j["command"] = "receptance";
+    j["case"] = cv.file();
+    j["version"] = TRACKDYN_VERSION;
+    j["rail_model"] = r.track.rail.timoshenko ? "timoshenko" : "euler-bernoulli";
+    j["dofs"] = r.dofs;
+    j["sleepers"] = r.track.sleepers;
+    j["track_length_m"] = r.track.length();
+    j["element_length_m"] = r.element_length;
+    j["shortest_wavelength_m"] = r.shortest_wavelength;
+    j["f_min_Hz"] = r.f.front();
+    j["f_max_Hz"] = r.f.back();
+    j["frequencies"] = r.f.size();
+    j["resonances"] = resonances_json(r.resonances);
+    j["dynamic_stiffness_f_min_N_per_m"] = {{"sleeper", 1 / std::abs(r.sleeper.front())},
+                                            {"midspan", 1 / std::abs(r.midspan.front())}};
+    nlohmann::json dr = nlohmann::json::array();
+    for (double fc : g_centres) {
+        const double v = at_frequency(r.f, r.decay_rate, fc);
+        if (!std::isnan(v)) dr.push_back({{"f_Hz", fc}, {"dB_per_m", v}});
+    }
+    j["decay_rate_third_octave"] = dr;
+    j["decay_distances_m"] = r.decay_x;
+    nlohmann::json pads = nlohmann::json::array();
+    for (const auto& p : r.pads)
+        pads.push_back({{"pad_N_per_m", p.pad_k},
+                        {"dynamic_stiffness_f_min_N_per_m", 1 / std::abs(p.sleeper.front())},
+                        {"resonances", resonances_json(p.resonances)}});
+    j["pads"] = pads;
+    return j;
+}
+
+void write_report(const ReceptanceReport& r, const CaseValues& cv, const std::string& dir) {
+    std::ostringstream csv, dec, pads, used;
+    csv << std::setprecision(10)
+        << "f_Hz,sleeper_abs_m_per_N,sleeper_phase_deg,midspan_abs_m_per_N,midspan_phase_deg,"
+           "transfer_abs_m_per_N,transfer_phase_deg,sleeper_re,sleeper_im,midspan_re,midspan_im,"
+           "dyn_stiffness_sleeper_N_per_m,dyn_stiffness_midspan_N_per_m\n";
+    for (std::size_t k = 0; k < r.f.size(); ++k)
+        csv << r.f[k] << "," << std::abs(r.sleeper[k]) << "," << phase_deg(r.sleeper[k]) << ","
+            << std::abs(r.midspan[k]) << "," << phase_deg(r.midspan[k]) << ","
+            << std::abs(r.transfer[k]) << "," << phase_deg(r.transfer[k]) << ","
+            << r.sleeper[k].real() << "," << r.sleeper[k].imag() << "," << r.midspan[k].real()
+            << "," << r.midspan[k].imag() << "," << 1 / std::abs(r.sleeper[k]) << ","
+            << 1 / std::abs(r.midspan[k]) << "\n";
+    dec << std::setprecision(10) << "f_Hz,decay_rate_dB_per_m\n";
+    for (std::size_t k = 0; k < r.f.size(); ++k) dec << r.f[k] << "," << r.decay_rate[k] << "\n";
+    if (!r.pads.empty()) {
+        pads << std::setprecision(10) << "f_Hz";
+        for (const auto& p : r.pads) {
+            const std::string n = std::to_string(static_cast<long>(std::lround(p.pad_k / 1e6)));
+            pads << ",sleeper_abs_pad" << n << ",midspan_abs_pad" << n;
+        }
+        pads << "\n";
+        for (std::size_t k = 0; k < r.f.size(); ++k) {
+            pads << r.f[k];
+            for (const auto& p : r.pads)
+                pads << "," << std::abs(p.sleeper[k]) << "," << std::abs(p.midspan[k]);
+            pads << "\n";
+        }
+    }
+    cv.write_used(used);
+    // Everything is computed before the first file is written.
+    ensure_dir(dir);
+    write_atomic(dir + "/receptance.csv", csv.str());
+    write_atomic(dir + "/decay_rate.csv", dec.str());
+    if (!r.pads.empty()) write_atomic(dir + "/pads.csv", pads.str());
+    write_atomic(dir + "/case_used.ini", used.str());
+    write_json(dir + "/summary.json", summary(r, cv));
+
+    std::ostringstream hd;
+    hd << "set datafile separator ','\nset grid xtics ytics mxtics mytics\nset logscale x\n"
+       << "set xrange [" << r.f.front() << ":" << r.f.back() << "]\n"
+       << "set xlabel 'frequency [Hz]'\nset key top right\n";
+    const std::string head = hd.str();
+    std::ostringstream gp;
+    gp << head << "set multiplot layout 2,1\nset logscale y\nset format y '%.0e'\n"
+       << "set ylabel 'receptance [m/N]'\n"
+       << "set title 'Track receptance (" << (r.track.rail.timoshenko ? "Timoshenko" : "EB")
+       << " rail)'\n"
+       << "plot '" << dir << "/receptance.csv' every ::1 using 1:2 with lines lw 2 title "
+       << "'point, over a sleeper', '' every ::1 using 1:4 with lines lw 2 title 'point, midspan', "
+       << "'' every ::1 using 1:6 with lines dt 2 lw 2 title 'transfer, sleeper to midspan'\n"
+       << "unset logscale y\nset format y '%g'\nset ylabel 'phase [deg]'\nset yrange [-180:0]\n"
+       << "set ytics 45\nunset title\n"
+       << "plot '' every ::1 using 1:3 with lines lw 2 title 'over a sleeper', '' every ::1 using "
+          "1:5 with lines lw 2 title 'midspan'\nunset multiplot\n";
+    plot_png(dir + "/receptance.png", gp.str());
+
+    std::ostringstream ks;
+    ks << head << "set logscale y\nset ylabel 'dynamic stiffness |1/H| [kN/mm]'\n"
+       << "set title 'Dynamic track stiffness'\n"
+       << "plot '" << dir << "/receptance.csv' every ::1 using 1:($12/1e6) with lines lw 2 title "
+       << "'over a sleeper', '' every ::1 using 1:($13/1e6) with lines lw 2 title 'midspan'\n";
+    plot_png(dir + "/dynamic_stiffness.png", ks.str());
+
+    std::ostringstream dg;
+    dg << head << "set logscale y\nset ylabel 'decay rate [dB/m]'\n"
+       << "set title 'Track decay rate (EN 15461 style, from transfer receptances)'\n"
+       << "plot '" << dir << "/decay_rate.csv' every ::1 using 1:2 with lines lw 2 notitle\n";
+    plot_png(dir + "/decay_rate.png", dg.str());
+
+    if (!r.pads.empty()) {
+        std::ostringstream pg;
+        pg << head
+           << "set logscale y\nset format y '%.0e'\nset ylabel 'point receptance over a "
+              "sleeper [m/N]'\nset title 'Pad comparison'\nplot ";
+        for (std::size_t p = 0; p < r.pads.size(); ++p) {
+            char t[64];
+            std::snprintf(t, sizeof t, "pad %.1f kN/mm", r.pads[p].pad_k / 1e6);
+            pg << (p ? ", ''" : "'" + dir + "/pads.csv'") << " every ::1 using 1:" << 2 + 2 * p
+               << " with lines lw 2 title '" << t << "'";
+        }
+        pg << "\n";
+        plot_png(dir + "/pads.png", pg.str());
+    }
+}
+} // namespace
+
+int cmd_receptance(const Args& args, std::ostream& out, std::ostream&) {
+    const CaseArgs a = parse_case_args(args, "receptance");
+    const CaseValues cv = CaseValues::load(a.case_file, a.sets);
+    const ReceptanceReport r = analyse_receptance(cv);
+    print_report(r, cv, out);
+    if (!a.out_dir.empty()) {
+        write_report(r, cv, a.out_dir);
+        out << "\nwritten: " << a.out_dir
+            << "/{summary.json, receptance.csv, decay_rate.csv, case_used.ini, receptance.png, "
+               "dynamic_stiffness.png, decay_rate.png"
+            << (r.pads.empty() ? "" : ", pads.csv, pads.png") << "}\n";
+    }
+    return 0;
+}
+
+} // namespace trackdyn::app

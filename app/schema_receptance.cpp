@@ -1,0 +1,76 @@
+#include "app/schema.hpp"
+
+#include <algorithm>
+
+namespace trackdyn::app {
+
+namespace {
+KeySpec number(std::string key, Dimension d, std::string unit, std::string def, double lo,
+               bool lo_open, std::string help) {
+    KeySpec k;
+    k.key = std::move(key);
+    k.dim = d;
+    k.unit = std::move(unit);
+    k.def = std::move(def);
+    k.lo = lo;
+    k.lo_open = lo_open;
+    k.help = std::move(help);
+    return k;
+}
+KeySpec loss_factor(std::string key, std::string what) {
+    KeySpec k = number(std::move(key), dim::none, "-", "0", 0, false,
+                       "hysteretic loss factor eta of the " + what +
+                           " (complex stiffness k (1 + i eta)); frequency-domain commands only");
+    k.hi = 2;
+    return k;
+}
+// Inserts `k` after the key `after`, so that a section stays together in the docs table and in
+// case_used.ini.
+void insert_after(std::vector<KeySpec>& keys, const std::string& after, KeySpec k) {
+    auto it =
+        std::find_if(keys.begin(), keys.end(), [&](const KeySpec& s) { return s.key == after; });
+    keys.insert(it == keys.end() ? it : it + 1, std::move(k));
+}
+} // namespace
+
+void add_receptance_keys(std::vector<KeySpec>& keys) {
+    insert_after(keys, "rail.damping_stiffness", loss_factor("rail.loss_factor", "rail (bending)"));
+    insert_after(keys, "pad.damping", loss_factor("pad.loss_factor", "rail pad"));
+    insert_after(keys, "ballast.damping", loss_factor("ballast.loss_factor", "ballast"));
+    insert_after(keys, "subgrade.damping", loss_factor("subgrade.loss_factor", "subgrade"));
+
+    keys.push_back(number("receptance.f_min", dim::frequency, "Hz", "10Hz", 0, true,
+                          "lowest frequency of the receptance"));
+    keys.push_back(number("receptance.f_max", dim::frequency, "Hz", "2000Hz", 0, true,
+                          "highest frequency; the rail mesh must resolve the bending wavelength "
+                          "there (see receptance.elements_per_wavelength)"));
+    {
+        KeySpec k = number("receptance.points_per_decade", dim::none, "-", "200", 1, false,
+                           "logarithmic frequency resolution (used unless receptance.step is set)");
+        k.kind = Kind::Integer;
+        keys.push_back(k);
+    }
+    keys.push_back(number("receptance.step", dim::frequency, "Hz", "-", 0, true,
+                          "linear frequency step; when set it replaces points_per_decade"));
+    keys.push_back(number("receptance.elements_per_wavelength", dim::none, "-", "6", 2, false,
+                          "least number of rail elements per free bending wavelength at f_max "
+                          "(the mesh check; 6 keeps the FE bending wave within about 0.5 %)"));
+    {
+        KeySpec k = number("receptance.decay_distances", dim::length, "m", "-", 0, false,
+                           "distances from the midspan excitation to the transfer-receptance "
+                           "points of the decay rate, increasing, the first 0; unset: EN 15461's "
+                           "0, 1/2, 1, ... 4, 5, 6, 7, 8, 10, 12, 16, 20, 24, 30, 36, 48 sleeper "
+                           "bays");
+        k.kind = Kind::List;
+        keys.push_back(k);
+    }
+    {
+        KeySpec k = number("receptance.pads", dim::stiffness, "N/m", "-", 0, true,
+                           "pad stiffnesses to compare (same track, every rail seat's pad "
+                           "replaced): curves on one plot, resonances per pad");
+        k.kind = Kind::List;
+        keys.push_back(k);
+    }
+}
+
+} // namespace trackdyn::app
