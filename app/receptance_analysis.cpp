@@ -108,7 +108,9 @@ ReceptanceReport analyse_receptance(const CaseValues& cv) {
     r.decay_x = decay_distances(cv, a);
     // The decay points lie beyond the midspan next to the centre sleeper; the track reaches that
     // far on both sides (plus its decay length when track.sleepers = auto).
-    r.track = build_track(cv, r.decay_x.back() + a / 2);
+    const double zone = cv.number("receptance.absorbing_length");
+    const double eta_end = cv.number("receptance.absorbing_loss_factor");
+    r.track = build_track(cv, r.decay_x.back() + a / 2 + zone);
     if (r.track.continuous())
         throw CaseError(cv.where("track.foundation") +
                         "receptance needs discrete sleepers (sleeper and midspan points differ)");
@@ -123,14 +125,16 @@ ReceptanceReport analyse_receptance(const CaseValues& cv) {
     std::vector<fem::RailPoint> resp = exc;
     for (std::size_t k = 1; k < r.decay_x.size(); ++k) {
         const double x = xm + r.decay_x[k];
-        if (x > r.track.length())
+        if (x > r.track.length() - zone)
             throw CaseError(cv.where("receptance.decay_distances") + "the point " +
                             num(r.decay_x[k]) + " m from the excitation is off the track (" +
                             num(r.track.length() - xm) +
-                            " m of rail beyond it; use more sleepers or track.sleepers = auto)");
+                            " m of rail beyond it before the absorbing zone; use more sleepers or "
+                            "track.sleepers = auto)");
         resp.push_back(model.locate(x));
     }
-    const fem::SparseSystem sys = fem::assemble_sparse(model);
+    fem::SparseSystem sys = fem::assemble_sparse(model);
+    solver::add_absorbing_ends(model, sys, zone, eta_end);
     const auto h = solver::receptances(model, sys, r.f, exc, resp);
     r.sleeper = column(h, 0, 0);
     r.midspan = column(h, 1, 1);
@@ -151,7 +155,8 @@ ReceptanceReport analyse_receptance(const CaseValues& cv) {
         fem::TrackSpec t = r.track;
         for (auto& s : t.supports) s.pad_k = kp;
         const fem::TrackModel m(t);
-        const fem::SparseSystem ps = fem::assemble_sparse(m);
+        fem::SparseSystem ps = fem::assemble_sparse(m);
+        solver::add_absorbing_ends(m, ps, zone, eta_end);
         const auto hp = solver::receptances(m, ps, r.f, exc, exc);
         PadCurve c;
         c.pad_k = kp;

@@ -55,6 +55,16 @@ void add_receptance_keys(std::vector<KeySpec>& keys) {
     keys.push_back(number("receptance.elements_per_wavelength", dim::none, "-", "6", 2, false,
                           "least number of rail elements per free bending wavelength at f_max "
                           "(the mesh check; 6 keeps the FE bending wave within about 0.5 %)"));
+    keys.push_back(number("receptance.absorbing_length", dim::length, "m", "10m", 0, false,
+                          "length of the absorbing zone at each end of the rail (graded rail loss "
+                          "factor, so that waves do not reflect from the ends; 0: none). The track "
+                          "is lengthened by it when track.sleepers = auto"));
+    {
+        KeySpec k = number("receptance.absorbing_loss_factor", dim::none, "-", "0.5", 0, false,
+                           "rail loss factor reached at the very ends of the absorbing zones");
+        k.hi = 2;
+        keys.push_back(k);
+    }
     {
         KeySpec k = number("receptance.decay_distances", dim::length, "m", "-", 0, false,
                            "distances from the midspan excitation to the transfer-receptance "

@@ -64,6 +64,28 @@ std::vector<Eigen::MatrixXcd> receptances(const fem::TrackModel& model,
     return out;
 }
 
+void add_absorbing_ends(const fem::TrackModel& model, fem::SparseSystem& sys, double zone,
+                        double eta_max) {
+    if (!(zone > 0) || eta_max == 0) return;
+    const double L = model.spec().length(), le = model.element_length();
+    const fem::Mat4 ke = model.rail_stiffness();
+    std::vector<Eigen::Triplet<double>> t;
+    for (int e = 0; e < model.elements(); ++e) {
+        const double xm = (e + 0.5) * le;
+        const double s = zone - std::min(xm, L - xm); // depth into the zone
+        if (s <= 0) continue;
+        const double eta = eta_max * std::pow(std::min(s / zone, 1.0), 2);
+        const auto d = model.element_dofs(e);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) t.emplace_back(d[i], d[j], eta * ke(i, j));
+    }
+    Eigen::SparseMatrix<double> extra(model.dofs(), model.dofs());
+    extra.setFromTriplets(t.begin(), t.end());
+    if (sys.H.rows() != model.dofs()) sys.H.resize(model.dofs(), model.dofs());
+    sys.H += extra;
+    sys.H.makeCompressed();
+}
+
 std::vector<double> log_frequencies(double f_min, double f_max, int points_per_decade) {
     if (!(f_min > 0 && f_max > f_min))
         throw std::invalid_argument("log frequency grid needs 0 < f_min < f_max");

@@ -34,6 +34,14 @@ std::vector<Eigen::MatrixXcd> receptances(const fem::TrackModel& model,
                                           std::span<const fem::RailPoint> excitations,
                                           std::span<const fem::RailPoint> responses);
 
+// Absorbing ends for a finite model of an infinite track: adds a rail loss factor graded as
+// eta_max (s / zone)^2, s [m] the depth into a zone of length `zone` [m] at each end, to H. Bending
+// waves that reach an end die there instead of coming back as standing-wave ripple (real tracks
+// with soft pads decay by only a few tenths of a dB/m near the pinned-pinned frequency); the
+// quadratic grading keeps the zone itself from reflecting. zone = 0: nothing added.
+void add_absorbing_ends(const fem::TrackModel& model, fem::SparseSystem& sys, double zone,
+                        double eta_max);
+
 // Frequencies from f_min to f_max [Hz] inclusive: `points_per_decade` > 0 logarithmically spaced
 // points per decade, or (step > 0) a linear step [Hz]. Throws std::invalid_argument otherwise.
 std::vector<double> log_frequencies(double f_min, double f_max, int points_per_decade);
