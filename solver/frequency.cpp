@@ -160,11 +160,25 @@ std::vector<Resonance> find_resonances(std::span<const double> f, std::span<cons
         if (f[k] > 300 && is_peak(mm, k) && (!pp || mm[k] / ms[k] > mm[*pp] / ms[*pp])) pp = k;
     // A midspan peak that the sleeper point shares is a support resonance, not pinned-pinned.
     if (pp && !(mm[*pp] > 1.5 * ms[*pp])) pp.reset();
-    const double f_top = pp ? f[*pp] : f.back();
+    // The sleeper point wiggles just below pinned-pinned (the rail starts to bend between the
+    // sleepers); support resonances are sought below 0.85 f_pp.
+    const double f_top = pp ? 0.85 * f[*pp] : f.back();
     const char* names[2] = {"whole track on ballast", "rail on pads"};
+    // Support peaks must stand out (2 % above the valleys on both sides), so that a ripple on a
+    // falling curve is not taken for a resonance.
+    std::vector<std::size_t> peaks;
+    for (std::size_t k = 1; k + 1 < n; ++k)
+        if (f[k] < f_top && is_peak(ms, k)) peaks.push_back(k);
     int found = 0;
-    for (std::size_t k = 1; k + 1 < n && found < 2; ++k) {
-        if (f[k] >= f_top || !is_peak(ms, k)) continue;
+    for (std::size_t p = 0; p < peaks.size() && found < 2; ++p) {
+        const std::size_t k = peaks[p];
+        const std::size_t lo = p > 0 ? peaks[p - 1] : 0;
+        std::size_t hi = p + 1 < peaks.size() ? peaks[p + 1] : k;
+        while (hi + 1 < n && f[hi] < f_top) ++hi;
+        if (p + 1 < peaks.size()) hi = peaks[p + 1];
+        const double left = *std::min_element(ms.begin() + lo, ms.begin() + k + 1);
+        const double right = *std::min_element(ms.begin() + k, ms.begin() + hi + 1);
+        if (!(ms[k] > 1.02 * std::max(left, right))) continue;
         out.push_back({names[found++], "sleeper", refine_peak(f, ms, k), ms[k]});
     }
     // A single support peak: name it by the frequency that splits the two, the sleeper-on-ballast

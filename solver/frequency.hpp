@@ -68,7 +68,8 @@ struct Resonance {
 // same frequency grid:
 // - pinned-pinned: the local maximum of |H_mid| above 300 Hz where |H_mid| / |H_sleeper| is largest
 //   (the rail bends between sleepers, so midspan moves and the sleeper point stays nearly still);
-// - below it, local maxima of |H_sleeper|: the lowest is the whole track bouncing on the ballast,
+// - below 0.85 times it, local maxima of |H_sleeper| standing 2 % above the valleys beside them:
+// the lowest is the whole track bouncing on the ballast,
 //   the next the rail bouncing on its pads (sleepers nearly still). Heavy damping can flatten a
 //   peak: then that resonance is absent from the result.
 std::vector<Resonance> find_resonances(std::span<const double> f, std::span<const cplx> h_sleeper,
