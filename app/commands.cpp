@@ -20,6 +20,8 @@ const std::vector<Command> g_commands = {
      cmd_geometry},
     {"sdof", "the paper's single-mass model: Table 1, Figs. 8/9, V_crit, worked example", cmd_sdof},
     {"design", "design loads (static, semi-static, dynamic), limits, pad comparison", cmd_design},
+    {"receptance", "track receptance, resonances, dynamic stiffness, decay rate, pad comparison",
+     cmd_receptance},
     {"keys", "list every case-file key (--markdown: the table of docs/case-file.md)", cmd_keys},
 };
 
@@ -63,6 +65,7 @@ CaseArgs parse_case_args(const Args& args, const std::string& command, bool case
         throw std::invalid_argument("HELP:" + o.str());
     }
     if (a.case_file.empty() && !case_optional)
+    if (a.case_file.empty())
         throw std::invalid_argument("trackdyn " + command +
                                     ": no case file given (usage: trackdyn " + command +
                                     " CASE.ini [--out DIR] [--set KEY=VALUE])");

@@ -45,5 +45,7 @@ void add_track_keys(std::vector<KeySpec>& keys);
 void add_static_keys(std::vector<KeySpec>& keys);
 void add_dynamics_keys(std::vector<KeySpec>& keys);
 void add_sdof_keys(std::vector<KeySpec>& keys); // [sdof] and [design]: app/schema_sdof.cpp
+// Loss factors (inserted into their sections) and the [receptance] section.
+void add_receptance_keys(std::vector<KeySpec>& keys);
 
 } // namespace trackdyn::app

@@ -32,6 +32,8 @@ struct Rail {
     bool timoshenko = false;   // Euler-Bernoulli when false
     double rayleigh_mass = 0;  // rail damping C = a M + b K: a [1/s]
     double rayleigh_stiff = 0; // b [s]
+    double loss_factor = 0;    // hysteretic loss factor of the rail, eta >= 0 [-]: H += eta K_rail
+                               // (frequency domain only; time-domain solvers ignore H)
     double EI() const { return E * I; }
     double kGA() const { return kappa * G * A; }
 };
@@ -50,10 +52,21 @@ struct SupportStack {
     double shear_c = 0;       // [N s/m]
     double subgrade_k = rigid; // [N/m]; rigid: the ballast stands on a rigid base
     double subgrade_c = 0;     // [N s/m]
+    // Hysteretic loss factors eta >= 0 [-] of the layers (complex stiffness k (1 + i eta)). They
+    // enter the structural damping matrix H, which only frequency-domain solves use; default 0.
+    double pad_eta = 0;
+    double ballast_eta = 0;
+    double subgrade_eta = 0;
 
     // Upper Kelvin element (rail seat -> sleeper): rail compliance and pad in series.
     double upper_k() const { return series({rail_k, pad_k}); }
     double upper_c() const;
+    // Hysteretic parts eta k [N/m] of the upper and lower elements and of the subgrade; layers in
+    // series combine like the dashpots (to first order in eta, exact when the etas are equal).
+    double upper_h() const;
+    double lower_h() const;
+    double subgrade_h() const { return subgrade_k == rigid ? 0.0 : subgrade_eta * subgrade_k; }
+    bool hysteretic() const { return pad_eta != 0 || ballast_eta != 0 || subgrade_eta != 0; }
     bool has_ballast_node() const { return ballast_m > 0 && subgrade_k != rigid; }
     // Lower Kelvin element (sleeper -> ballast node, or -> ground when there is none).
     double lower_k() const;
@@ -77,7 +90,10 @@ struct TrackSpec {
     double length() const { return spacing * (sleepers - 1); }
 };
 
-enum class Matrix { M, C, K };
+// H is the structural (hysteretic) damping matrix, sum eta_i K_i: the harmonic equation is
+// (K + i H + i w C - w^2 M) u = F. assemble() hands out H blocks only when some loss factor is
+// non-zero, so an inserter written for M, C, K alone sees nothing new on an undamped-H track.
+enum class Matrix { M, C, K, H };
 
 // Where a point on the rail lies: element index and parametric position xi in [0, 1].
 struct RailPoint {
@@ -132,6 +148,7 @@ private:
 
 struct SparseSystem {
     Eigen::SparseMatrix<double> M, C, K;
+    Eigen::SparseMatrix<double> H; // structural damping (all zero without loss factors)
 };
 SparseSystem assemble_sparse(const TrackModel& model);
 
