@@ -111,6 +111,21 @@ RunSetup setup_run(const CaseValues& cv) {
     s.defect_end = xc + d1;
     s.t_end = (finish - start) / s.speed;
 
+    // A vehicle longer than the track, or a defect off it, would otherwise only show up as "the
+    // track is too short for the run"; name them first.
+    if (Lv >= L) {
+        std::ostringstream m;
+        m << cv.where("track.sleepers") << "the vehicle (" << Lv
+          << " m from its first to its last wheel) is longer than the track (" << L
+          << " m); use more sleepers or auto";
+        throw CaseError(m.str());
+    }
+    if (type != "none" && (xc + d0 < 0 || xc + d1 > L)) {
+        std::ostringstream m;
+        m << cv.where("defect.position") << "the defect spans " << d0 << " to " << d1
+          << " m from the centre sleeper, off the track (" << -xc << " to " << L - xc << " m)";
+        throw CaseError(m.str());
+    }
     // The vehicle must stay 2 pi / beta from the track ends.
     const double beta = nominal_beta(cv);
     const double decay = 2 * std::numbers::pi / beta;
@@ -135,9 +150,10 @@ RunSetup setup_run(const CaseValues& cv) {
         s.irr.joints.push_back({xc + pos, cv.number("defect.angle"), cv.number("defect.ramp")});
 
     // Critical speed of the track (beam on Winkler with the rail and sleeper masses smeared).
+    // A continuous foundation has its own modulus and no sleeper mass.
     const auto nominal = build_support(cv);
-    const double k = nominal.total_k() / t.spacing;
-    const double mbar = t.rail.mass + nominal.sleeper_m / t.spacing;
+    const double k = t.continuous() ? t.continuous_k : nominal.total_k() / t.spacing;
+    const double mbar = t.rail.mass + (t.continuous() ? 0.0 : nominal.sleeper_m / t.spacing);
     const double vcr = std::pow(4 * k * t.rail.EI() / (mbar * mbar), 0.25);
     if (s.speed >= vcr) {
         std::ostringstream m;

@@ -9,7 +9,7 @@ namespace trackdyn::vehicle {
 double Vehicle::length() const {
     double lo = 0;
     for (const auto& w : wheels) lo = std::min(lo, w.offset);
-    return -lo;
+    return lo < 0 ? -lo : 0.0; // not -0 for a single wheel (it shows in messages)
 }
 
 int VehicleBuilder::body(const Body& b) {

@@ -127,8 +127,7 @@ TEST_CASE("moving constant force on a Winkler beam: Kenney's steady state",
     const double w_fe = rail_under_wheel(model, integ.state(), 0) / w0;
 
     const double damped = kenney_under_load(c.alpha, c.zeta);
-    const double reference =
-        c.undamped_reference ? 1 / std::sqrt(1 - c.alpha * c.alpha) : damped;
+    const double reference = c.undamped_reference ? 1 / std::sqrt(1 - c.alpha * c.alpha) : damped;
     INFO("alpha = " << c.alpha << ", zeta = " << c.zeta << ": FE w/w0 = " << w_fe
                     << ", damped closed form " << damped << ", reference " << reference);
     if (c.undamped_reference) CHECK_THAT(damped, WithinRel(reference, 0.002));
@@ -179,7 +178,8 @@ TEST_CASE("single mass over a cosine dip: closed form within 0.1 %", "[solver][d
         return -(a / 2) * r * r / (1 - r * r) * (std::cos(wf * tau) - std::cos(wn * tau));
     };
     auto du_in = [&](double tau) {
-        return -(a / 2) * r * r / (1 - r * r) * (-wf * std::sin(wf * tau) + wn * std::sin(wn * tau));
+        return -(a / 2) * r * r / (1 - r * r) *
+               (-wf * std::sin(wf * tau) + wn * std::sin(wn * tau));
     };
     // Free vibration after the dip from u(T), u'(T).
     auto u_exact = [&](double tau) {
@@ -353,9 +353,9 @@ TEST_CASE("energy balance of an undamped run over a dip", "[solver][dynamics][en
         };
         const double ws = (w_at(x + h) - w_at(x - h)) / (2 * h);
         const double sx = x - x_dip;
-        const double rs =
-            sx > 0 && sx < lambda ? depth / 2 * (2 * pi / lambda) * std::sin(2 * pi * sx / lambda)
-                                  : 0.0;
+        const double rs = sx > 0 && sx < lambda
+                              ? depth / 2 * (2 * pi / lambda) * std::sin(2 * pi * sx / lambda)
+                              : 0.0;
         return -s.F[0] * V * (ws + rs);
     };
 
@@ -383,9 +383,10 @@ TEST_CASE("energy balance of an undamped run over a dip", "[solver][dynamics][en
                                  << " J (dt = 20 us); work exchanged up to " << ex1 << " J");
     REQUIRE(ex1 > 0.1); // the dip does exchange energy
     // Both the scheme and the trapezoidal work are second order: the highest frequency that
-    // matters (the wheel on the Hertz spring, ~ 230 Hz) sees Omega = 0.06 at 40 us, so the
-    // balance may err by about Omega^2 = 4e-3 of the energy exchanged; 1e-2 bounds it ...
-    CHECK(e1 < 1e-2 * ex1);
+    // matters (the wheel on the Hertz spring, ~ 230 Hz) sees Omega = 0.06 at 40 us, and the
+    // Newmark energy error is of order Omega^2 / 12 = 3e-4 of the energy exchanged; 1e-3 bounds
+    // it (measured: 1e-5) ...
+    CHECK(e1 < 1e-3 * ex1);
     // ... and halving dt must shrink the error (by about 4; 2.5 leaves room for round-off).
     CHECK(e2 < e1 / 2.5);
 }

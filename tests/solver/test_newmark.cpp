@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-using trackdyn::solver::NewmarkCoefficients;
 using trackdyn::solver::newmark_linear_step;
+using trackdyn::solver::NewmarkCoefficients;
 using Mat = Eigen::Matrix<double, 1, 1>;
 using Vec = Eigen::Matrix<double, 1, 1>;
 
@@ -29,8 +29,7 @@ struct Sdof {
         const double Aeff = A;
         const Vec p0 = Vec::Constant(f0), p1 = Vec::Constant(f1);
         newmark_linear_step(
-            co, M, C, K, p0, p1,
-            [Aeff](const Vec& r) { return Vec(r / Aeff); }, u, v, a);
+            co, M, C, K, p0, p1, [Aeff](const Vec& r) { return Vec(r / Aeff); }, u, v, a);
     }
 };
 
@@ -61,7 +60,8 @@ TEST_CASE("average acceleration: period elongation (Omega/2)/atan(Omega/2)", "[s
         t += dt;
         if (u0 > 0 && u[0] <= 0) crossings.push_back(t - dt * u[0] / (u[0] - u0));
     }
-    const double T_bar = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    const double T_bar =
+        (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
     const double expected = (Omega / 2) / std::atan(Omega / 2);
     // Linear interpolation at a zero crossing of a sampled sinusoid errs by O(Omega^3) of a step,
     // divided by the 399 periods spanned: below 1e-5 of the period for Omega <= 2.
@@ -108,7 +108,9 @@ TEST_CASE("Chopra example 5.4: average acceleration, u(0.1 .. 0.5)", "[solver][n
     const double dt = 0.1;
     const NewmarkCoefficients co(dt, 0.5, 0.25, 0);
     const Sdof s(m, c, k, co);
-    auto p = [](double t) { return t <= 0.6 + 1e-12 ? 10 * std::sin(std::numbers::pi * t / 0.6) : 0; };
+    auto p = [](double t) {
+        return t <= 0.6 + 1e-12 ? 10 * std::sin(std::numbers::pi * t / 0.6) : 0;
+    };
     Vec u = Vec::Zero(), v = Vec::Zero(), a = Vec::Constant(p(0) / m);
     const double printed[5] = {0.0437, 0.2326, 0.6121, 1.0825, 1.4310};
     for (int i = 0; i < 5; ++i) {
@@ -159,13 +161,14 @@ TEST_CASE("HHT-alpha: spectral radius at infinite frequency (1 + alpha)/(1 - alp
         Amp.col(j) << x[0][0], x[1][0] / w, x[2][0] / (w * w);
     }
     const double rho_eig = Amp.eigenvalues().cwiseAbs().maxCoeff();
-    INFO("measured " << rho << ", eigenvalues of the amplification matrix " << Amp.eigenvalues().transpose());
+    INFO("measured " << rho << ", eigenvalues of the amplification matrix "
+                     << Amp.eigenvalues().transpose());
     const double expected = (1 + alpha) / (1 - alpha);
     // At infinity the principal root is double; at finite Omega it splits by O(1/Omega) = 1e-7
     // (measured: 1.6e-3 at Omega = 1e5, alpha = -1/3). A double root makes the norm grow like
     // n rho^n, which biases the geometric mean over steps 1000..6000 by ln(6) / 5000 = 3.6e-4:
-    // 1e-3 for the measurement. At alpha = -1/3 all three roots meet at -1/2, and the eigenvalues of
-    // a near-triple root carry the cube root of round-off (~3e-5): 1e-4 for the eigenvalues.
+    // 1e-3 for the measurement. At alpha = -1/3 all three roots meet at -1/2, and the eigenvalues
+    // of a near-triple root carry the cube root of round-off (~3e-5): 1e-4 for the eigenvalues.
     CHECK_THAT(rho, Catch::Matchers::WithinRel(expected, 1e-3));
     CHECK_THAT(rho_eig, Catch::Matchers::WithinRel(expected, 1e-4));
 }
