@@ -1,0 +1,507 @@
+#include "solver/ida.hpp"
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace trackdyn::solver {
+namespace {
+
+std::string flag_name(long flag) {
+    char* s = IDAGetReturnFlagName(flag); // malloc'ed by SUNDIALS
+    std::string r = s ? s : "unknown flag";
+    std::free(s);
+    return r;
+}
+
+// Every SUNDIALS set-up call goes through check(): a negative flag becomes an exception with the
+// function's name and the flag's name.
+void check(int flag, const char* fn) {
+    if (flag < 0)
+        throw std::runtime_error(std::string("IDA: ") + fn + " failed: " + flag_name(flag) + " (" +
+                                 std::to_string(flag) + ")");
+}
+template <class P> P checked(P p, const char* fn) {
+    if (!p)
+        throw std::runtime_error(std::string("IDA: ") + fn + " returned no object (out of memory)");
+    return p;
+}
+
+// RAII owners of the SUNDIALS objects.
+struct CtxFree {
+    void operator()(SUNContext c) const noexcept { SUNContext_Free(&c); }
+};
+struct VecFree {
+    void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
+};
+struct MatFree {
+    void operator()(SUNMatrix a) const noexcept { SUNMatDestroy(a); }
+};
+struct LsFree {
+    void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
+};
+struct MemFree {
+    void operator()(void* m) const noexcept { IDAFree(&m); }
+};
+using Context = std::unique_ptr<std::remove_pointer_t<SUNContext>, CtxFree>;
+using Vector = std::unique_ptr<std::remove_pointer_t<N_Vector>, VecFree>;
+using Matrix = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatFree>;
+using LinSol = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LsFree>;
+using Memory = std::unique_ptr<void, MemFree>;
+
+} // namespace
+
+struct Ida::Impl {
+    const CoupledModel* m;
+    IdaOptions o;
+    sunindextype n, nv, N;        // track DOFs, vehicle DOFs, size of Y = 2 (n + nv)
+    sunindextype ou, oy, ov, oyv; // offsets of u, y, v, yv in Y (residual rows likewise)
+    int W;
+
+    // Declaration order is destruction order reversed: the IDA memory goes first, the context last.
+    Context ctx;
+    Vector yy, yp;
+    Matrix J;
+    LinSol LS;
+    Memory mem;
+
+    State s;
+    long out_steps = 0;
+    std::string ida_message;           // the last error message IDA reported
+    std::exception_ptr callback_error; // an exception thrown inside a callback, rethrown later
+
+    // CSC pattern of the iteration matrix and its constant parts A = dF/dY, B = dF/dY' (without
+    // the contact terms), aligned with the pattern.
+    std::vector<sunindextype> colptr, rowind;
+    std::vector<double> Aval, Bval;
+    std::vector<int> pattern_element; // element under each wheel when the pattern was built
+    sunindextype capacity = 0;
+    long rebuilds = 0;
+
+    Impl(const CoupledModel& model, const IdaOptions& opt)
+        : m(&model), o(opt), n(model.track().dofs()), nv(model.vehicle().dofs), N(2 * (n + nv)),
+          ou(0), oy(n), ov(n + nv), oyv(2 * n + nv), W(model.wheels()) {
+        SUNContext c = nullptr;
+        check(SUNContext_Create(nullptr, &c), "SUNContext_Create");
+        ctx.reset(c);
+    }
+
+    // --- residual -------------------------------------------------------------------------
+    int residual(double t, const double* Y, const double* Yp, double* R) const {
+        using CMap = Eigen::Map<const Eigen::VectorXd>;
+        using Map = Eigen::Map<Eigen::VectorXd>;
+        const CMap u(Y + ou, n), y(Y + oy, nv), v(Y + ov, n), yv(Y + oyv, nv);
+        const CMap up(Yp + ou, n), ypr(Yp + oy, nv), vp(Yp + ov, n), yvp(Yp + oyv, nv);
+        Map(R + ou, n) = up - v;
+        Map(R + oy, nv) = ypr - yv;
+        const auto& sys = m->system();
+        Map rt(R + ov, n);
+        rt.noalias() = sys.M * vp;
+        rt.noalias() += sys.C * v;
+        rt.noalias() += sys.K * u;
+        const auto& veh = m->vehicle();
+        Map rv(R + oyv, nv);
+        if (nv > 0) {
+            rv.noalias() = veh.M * yvp;
+            rv.noalias() += veh.C * yv;
+            rv.noalias() += veh.K * y;
+            rv -= veh.gravity;
+        }
+        for (int w = 0; w < W; ++w) {
+            const auto sh = m->shape(w, t);
+            double F = veh.wheels[w].force;
+            if (!m->is_force(w)) {
+                const int d = veh.wheels[w].dof;
+                double rail = 0;
+                for (int i = 0; i < 4; ++i) rail += sh.n[i] * u[sh.dofs[i]];
+                const double delta = y[d] - rail - m->irregularity().at(m->wheel_x(w, t));
+                F = vehicle::contact(m->law(), delta).force;
+                rv[d] += F;
+            }
+            for (int i = 0; i < 4; ++i) rt[sh.dofs[i]] -= F * sh.n[i];
+        }
+        return 0;
+    }
+
+    // --- Jacobian -----------------------------------------------------------------------------
+    // IDA's Newton matrix is J = dF/dY + cj dF/dY' (cj = alpha/h of the BDF formula). Row by row:
+    //   F_u  = u' - v                 : d/du' = I,            d/dv = -I
+    //   F_y  = y' - yv                : d/dy' = I,            d/dyv = -I
+    //   F_v  = M v' + C v + K u - sum_w F_w N_w
+    //                                 : d/dv' = M, d/dv = C, d/du = K  (+ contact, below)
+    //   F_yv = Mv yv' + Cv yv + Kv y - g + E F
+    //                                 : d/dyv' = Mv, d/dyv = Cv, d/dy = Kv (+ contact, below)
+    // so, without contact, J = A + cj B with constant A (I blocks, K, C, Kv, Cv) and B (I, M, Mv).
+    // Contact of wheel w with a DOF d: F_w = h(delta_w), delta_w = y_d - N_w^T u - r(x_w(t)), so
+    //   dF_w/du = -s N_w^T, dF_w/dy_d = s, with s = h'(delta_w) (the law's slope, 0 when lifted).
+    // F_w enters the track rows with -N_w and the vehicle row d with +1, i.e. with the vector
+    // g_w = [-N_w (track rows / u columns); +e_d (vehicle rows / y columns)], and dF_w/d[u; y] =
+    // s g_w^T. The rows F_v, F_yv against the columns u, y therefore gain + s_w g_w g_w^T:
+    //   (F_v, u) += s N N^T,  (F_v, y_d) -= s N,  (F_yv_d, u) -= s N^T,  (F_yv_d, y_d) += s.
+    // N_w is evaluated at t, which is exact for the contact law; the moving load's explicit time
+    // dependence enters no derivative with respect to Y. Moving forces add nothing.
+    //
+    // Pattern: N_w touches the 4 DOFs of the element under the wheel; those 4x4 blocks already lie
+    // in K's pattern, only the wheel's row and column against the rail DOFs are new. They move
+    // with the wheel: Pattern::Moving rebuilds the CSC structure when a wheel enters another
+    // element and makes KLU redo its symbolic analysis (SUNLinSol_KLUReInit, partial);
+    // Pattern::Superset couples each wheel DOF to every rail DOF once for the run (a dense row and
+    // column per wheel, numerically zero away from the wheel) and never re-analyses.
+    struct Entry {
+        sunindextype col, row;
+        double a, b;
+    };
+
+    std::vector<int> elements_at(double t) const {
+        std::vector<int> e(W, -1);
+        for (int w = 0; w < W; ++w)
+            if (!m->is_force(w)) e[w] = m->track().locate(m->wheel_x(w, t)).element;
+        return e;
+    }
+
+    void build_pattern(const std::vector<int>& elem) {
+        std::vector<Entry> ent;
+        const auto& sys = m->system();
+        auto add_sparse = [&](const Eigen::SparseMatrix<double>& S, sunindextype r0,
+                              sunindextype c0, bool to_b) {
+            for (Eigen::Index k = 0; k < S.outerSize(); ++k)
+                for (Eigen::SparseMatrix<double>::InnerIterator it(S, k); it; ++it)
+                    ent.push_back({c0 + it.col(), r0 + it.row(), to_b ? 0.0 : it.value(),
+                                   to_b ? it.value() : 0.0});
+        };
+        for (sunindextype i = 0; i < n; ++i) {
+            ent.push_back({ou + i, ou + i, 0, 1});
+            ent.push_back({ov + i, ou + i, -1, 0});
+        }
+        for (sunindextype i = 0; i < nv; ++i) {
+            ent.push_back({oy + i, oy + i, 0, 1});
+            ent.push_back({oyv + i, oy + i, -1, 0});
+        }
+        add_sparse(sys.K, ov, ou, false);
+        add_sparse(sys.C, ov, ov, false);
+        add_sparse(sys.M, ov, ov, true);
+        const auto& veh = m->vehicle();
+        for (sunindextype r = 0; r < nv; ++r)
+            for (sunindextype c = 0; c < nv; ++c) {
+                ent.push_back({oy + c, oyv + r, veh.K(r, c), 0});
+                ent.push_back({oyv + c, oyv + r, veh.C(r, c), veh.M(r, c)});
+            }
+        const auto& tr = m->track();
+        for (int w = 0; w < W; ++w) {
+            if (m->is_force(w)) continue;
+            const sunindextype d = veh.wheels[w].dof;
+            std::vector<int> rail;
+            if (o.pattern == IdaOptions::Pattern::Superset) {
+                for (int k = 0; k < tr.rail_nodes(); ++k) {
+                    rail.push_back(tr.w_dof(k));
+                    rail.push_back(tr.theta_dof(k));
+                }
+            } else {
+                const auto ed = tr.element_dofs(elem[w]);
+                rail.assign(ed.begin(), ed.end());
+                for (int i : ed)
+                    for (int j : ed) ent.push_back({ou + j, ov + i, 0, 0});
+            }
+            for (int i : rail) {
+                ent.push_back({oy + d, ov + i, 0, 0});
+                ent.push_back({ou + i, oyv + d, 0, 0});
+            }
+            ent.push_back({oy + d, oyv + d, 0, 0});
+        }
+        std::sort(ent.begin(), ent.end(), [](const Entry& p, const Entry& q) {
+            return p.col != q.col ? p.col < q.col : p.row < q.row;
+        });
+        colptr.assign(static_cast<std::size_t>(N + 1), 0);
+        rowind.clear();
+        Aval.clear();
+        Bval.clear();
+        for (std::size_t k = 0; k < ent.size(); ++k) {
+            if (k > 0 && ent[k].col == ent[k - 1].col && ent[k].row == ent[k - 1].row) {
+                Aval.back() += ent[k].a;
+                Bval.back() += ent[k].b;
+                continue;
+            }
+            rowind.push_back(ent[k].row);
+            Aval.push_back(ent[k].a);
+            Bval.push_back(ent[k].b);
+            ++colptr[ent[k].col + 1];
+        }
+        for (sunindextype c = 0; c < N; ++c) colptr[c + 1] += colptr[c];
+        pattern_element = elem;
+    }
+
+    void copy_pattern(SUNMatrix A) const {
+        const auto nnz = static_cast<sunindextype>(rowind.size());
+        if (nnz > SUNSparseMatrix_NNZ(A))
+            throw std::logic_error("IDA: Jacobian pattern exceeds the matrix capacity");
+        std::copy(colptr.begin(), colptr.end(), SUNSparseMatrix_IndexPointers(A));
+        std::copy(rowind.begin(), rowind.end(), SUNSparseMatrix_IndexValues(A));
+    }
+
+    // Position of (row, col) in the CSC arrays (the pattern contains every entry asked for).
+    sunindextype at(sunindextype row, sunindextype col) const {
+        const auto b = rowind.begin() + colptr[col], e = rowind.begin() + colptr[col + 1];
+        const auto it = std::lower_bound(b, e, row);
+        if (it == e || *it != row)
+            throw std::logic_error("IDA: Jacobian entry outside its pattern");
+        return it - rowind.begin();
+    }
+
+    int jacobian(double t, double cj, const double* Y, SUNMatrix A) {
+        if (o.pattern == IdaOptions::Pattern::Moving) {
+            const auto elem = elements_at(t);
+            if (elem != pattern_element) {
+                build_pattern(elem);
+                copy_pattern(A);
+                check(SUNLinSol_KLUReInit(LS.get(), A, capacity, SUNKLU_REINIT_PARTIAL),
+                      "SUNLinSol_KLUReInit");
+                ++rebuilds;
+            }
+        }
+        fill_values(t, cj, Y, SUNSparseMatrix_Data(A));
+        return 0;
+    }
+
+    // Values of J = A + cj B + sum_w s_w g_w g_w^T on the current pattern.
+    void fill_values(double t, double cj, const double* Y, double* val) const {
+        for (std::size_t k = 0; k < Aval.size(); ++k) val[k] = Aval[k] + cj * Bval[k];
+        const auto& veh = m->vehicle();
+        for (int w = 0; w < W; ++w) {
+            if (m->is_force(w)) continue;
+            const auto sh = m->shape(w, t);
+            const sunindextype d = veh.wheels[w].dof;
+            double rail = 0;
+            for (int i = 0; i < 4; ++i) rail += sh.n[i] * Y[ou + sh.dofs[i]];
+            const double delta = Y[oy + d] - rail - m->irregularity().at(m->wheel_x(w, t));
+            const double sl = vehicle::contact(m->law(), delta).slope;
+            if (sl == 0) continue;
+            for (int i = 0; i < 4; ++i) {
+                const sunindextype di = sh.dofs[i];
+                for (int j = 0; j < 4; ++j)
+                    val[at(ov + di, ou + sh.dofs[j])] += sl * sh.n[i] * sh.n[j];
+                val[at(ov + di, oy + d)] -= sl * sh.n[i];
+                val[at(oyv + d, ou + di)] -= sl * sh.n[i];
+            }
+            val[at(oyv + d, oy + d)] += sl;
+        }
+    }
+
+    // --- C callbacks: no exception may cross SUNDIALS' C frames --------------------------------
+    static int res_fn(sunrealtype t, N_Vector Y, N_Vector Yp, N_Vector R, void* ud) {
+        auto* p = static_cast<Impl*>(ud);
+        try {
+            return p->residual(t, N_VGetArrayPointer(Y), N_VGetArrayPointer(Yp),
+                               N_VGetArrayPointer(R));
+        } catch (...) {
+            p->callback_error = std::current_exception();
+            return -1; // unrecoverable: IDASolve returns IDA_RES_FAIL
+        }
+    }
+    static int jac_fn(sunrealtype t, sunrealtype cj, N_Vector Y, N_Vector, N_Vector, SUNMatrix A,
+                      void* ud, N_Vector, N_Vector, N_Vector) {
+        auto* p = static_cast<Impl*>(ud);
+        try {
+            return p->jacobian(t, cj, N_VGetArrayPointer(Y), A);
+        } catch (...) {
+            p->callback_error = std::current_exception();
+            return -1;
+        }
+    }
+    static void err_fn(int code, const char*, const char* function, char* msg, void* ud) {
+        if (code >= 0) return; // warnings are not errors; IDA's own stderr printing is replaced
+        static_cast<Impl*>(ud)->ida_message = std::string(function) + ": " + msg;
+    }
+
+    void fill_state(double t) {
+        const double* Y = N_VGetArrayPointer(yy.get());
+        const double* Yp = N_VGetArrayPointer(yp.get());
+        using CMap = Eigen::Map<const Eigen::VectorXd>;
+        s.t = t;
+        s.u = CMap(Y + ou, n);
+        s.y = CMap(Y + oy, nv);
+        s.v = CMap(Y + ov, n);
+        s.yv = CMap(Y + oyv, nv);
+        s.a = CMap(Yp + ov, n);
+        s.ya = CMap(Yp + oyv, nv);
+        const auto& veh = m->vehicle();
+        s.F.resize(W);
+        s.delta.resize(W);
+        for (int w = 0; w < W; ++w) {
+            s.F[w] = veh.wheels[w].force;
+            s.delta[w] = 0;
+            if (m->is_force(w)) continue;
+            const auto sh = m->shape(w, t);
+            s.delta[w] = s.y[veh.wheels[w].dof] - m->rail_under(sh, s.u) -
+                         m->irregularity().at(m->wheel_x(w, t));
+            s.F[w] = vehicle::contact(m->law(), s.delta[w]).force;
+        }
+    }
+
+    long counter(int (*get)(void*, long*), const char* fn) const {
+        long k = 0;
+        if (mem) check(get(mem.get(), &k), fn);
+        return k;
+    }
+};
+
+Ida::Ida(const CoupledModel& model, const IdaOptions& opt)
+    : p_(std::make_unique<Impl>(model, opt)) {
+    if (!(opt.dt_out > 0)) throw std::invalid_argument("IDA: dt_out must be > 0");
+    if (!(opt.rtol > 0) || !(opt.atol > 0))
+        throw std::invalid_argument("IDA: rtol and atol must be > 0");
+    if (opt.max_steps < 1) throw std::invalid_argument("IDA: max_steps must be >= 1");
+    if (!(opt.max_step >= 0)) throw std::invalid_argument("IDA: max_step must be >= 0");
+}
+
+Ida::~Ida() = default;
+
+const State& Ida::state() const {
+    return p_->s;
+}
+
+void Ida::start(const State& s0) {
+    auto& p = *p_;
+    if (s0.u.size() != p.n || s0.v.size() != p.n || s0.a.size() != p.n || s0.y.size() != p.nv ||
+        s0.yv.size() != p.nv || s0.ya.size() != p.nv)
+        throw std::invalid_argument("IDA: the start state does not match the model's DOFs");
+    p.mem.reset();
+    p.LS.reset();
+    p.J.reset();
+    p.yy.reset(checked(N_VNew_Serial(p.N, p.ctx.get()), "N_VNew_Serial"));
+    p.yp.reset(checked(N_VNew_Serial(p.N, p.ctx.get()), "N_VNew_Serial"));
+    double* Y = N_VGetArrayPointer(p.yy.get());
+    double* Yp = N_VGetArrayPointer(p.yp.get());
+    using Map = Eigen::Map<Eigen::VectorXd>;
+    Map(Y + p.ou, p.n) = s0.u;
+    Map(Y + p.oy, p.nv) = s0.y;
+    Map(Y + p.ov, p.n) = s0.v;
+    Map(Y + p.oyv, p.nv) = s0.yv;
+    Map(Yp + p.ou, p.n) = s0.v;
+    Map(Yp + p.oy, p.nv) = s0.yv;
+    Map(Yp + p.ov, p.n) = s0.a;
+    Map(Yp + p.oyv, p.nv) = s0.ya;
+
+    // IDA needs a consistent (Y, Y'): refuse a start state that is not (e.g. not in equilibrium).
+    {
+        std::vector<double> R(static_cast<std::size_t>(p.N));
+        p.residual(s0.t, Y, Yp, R.data());
+        double rmax = 0;
+        for (sunindextype i = p.ov; i < p.N; ++i) rmax = std::max(rmax, std::abs(R[i]));
+        const double scale = std::max(1.0, s0.F.size() ? s0.F.cwiseAbs().maxCoeff() : 0.0);
+        // 1e-6 of the largest wheel load: static_equilibrium converges to 1e-9 of it.
+        if (!(rmax <= 1e-6 * scale)) {
+            std::ostringstream msg;
+            msg << "IDA: the start state at t = " << s0.t << " s is not consistent (force residual "
+                << rmax << " N); start from static_equilibrium()";
+            throw std::invalid_argument(msg.str());
+        }
+    }
+
+    p.mem.reset(checked(IDACreate(p.ctx.get()), "IDACreate"));
+    void* mem = p.mem.get();
+    check(IDASetErrHandlerFn(mem, &Impl::err_fn, &p), "IDASetErrHandlerFn");
+    check(IDAInit(mem, &Impl::res_fn, s0.t, p.yy.get(), p.yp.get()), "IDAInit");
+    check(IDASStolerances(mem, p.o.rtol, p.o.atol), "IDASStolerances");
+    check(IDASetUserData(mem, &p), "IDASetUserData");
+    check(IDASetMaxNumSteps(mem, p.o.max_steps), "IDASetMaxNumSteps");
+    if (p.o.max_step > 0) check(IDASetMaxStep(mem, p.o.max_step), "IDASetMaxStep");
+
+    p.build_pattern(p.elements_at(s0.t));
+    // Room for a moving pattern: per wheel at most its 4 x 4 block, 2 x 4 couplings and 1.
+    p.capacity = static_cast<sunindextype>(p.rowind.size()) + 25 * p.W;
+    p.J.reset(
+        checked(SUNSparseMatrix(p.N, p.N, p.capacity, CSC_MAT, p.ctx.get()), "SUNSparseMatrix"));
+    p.copy_pattern(p.J.get());
+    p.LS.reset(checked(SUNLinSol_KLU(p.yy.get(), p.J.get(), p.ctx.get()), "SUNLinSol_KLU"));
+    check(IDASetLinearSolver(mem, p.LS.get(), p.J.get()), "IDASetLinearSolver");
+    check(IDASetJacFn(mem, &Impl::jac_fn), "IDASetJacFn");
+
+    p.rebuilds = 0;
+    p.out_steps = 0;
+    p.callback_error = nullptr;
+    p.ida_message.clear();
+    p.fill_state(s0.t);
+}
+
+void Ida::step() {
+    auto& p = *p_;
+    if (!p.mem) throw std::logic_error("IDA: step() before start()");
+    const double tout = p.s.t + p.o.dt_out;
+    double tret = p.s.t;
+    const int flag = IDASolve(p.mem.get(), tout, &tret, p.yy.get(), p.yp.get(), IDA_NORMAL);
+    if (p.callback_error) {
+        auto e = p.callback_error;
+        p.callback_error = nullptr;
+        std::rethrow_exception(e);
+    }
+    if (flag < 0) {
+        std::ostringstream msg;
+        msg << "IDASolve failed at t = " << tret << " s (output step " << p.out_steps + 1
+            << ", towards t = " << tout << " s): " << flag_name(flag);
+        if (!p.ida_message.empty()) msg << ": " << p.ida_message;
+        throw DivergenceError(msg.str(), tret, p.out_steps + 1);
+    }
+    ++p.out_steps;
+    p.fill_state(tret);
+    if (!p.s.u.allFinite() || !p.s.F.allFinite()) {
+        std::ostringstream msg;
+        msg << "IDASolve: non-finite state at t = " << tret << " s (output step " << p.out_steps
+            << ")";
+        throw DivergenceError(msg.str(), tret, p.out_steps);
+    }
+}
+
+std::map<std::string, long> Ida::statistics() const {
+    const auto& p = *p_;
+    return {{"steps", p.counter(&IDAGetNumSteps, "IDAGetNumSteps")},
+            {"residual_evaluations", p.counter(&IDAGetNumResEvals, "IDAGetNumResEvals")},
+            {"jacobian_evaluations", p.counter(&IDAGetNumJacEvals, "IDAGetNumJacEvals")},
+            {"error_test_failures", p.counter(&IDAGetNumErrTestFails, "IDAGetNumErrTestFails")},
+            {"nonlinear_failures",
+             p.counter(&IDAGetNumNonlinSolvConvFails, "IDAGetNumNonlinSolvConvFails")},
+            {"linear_setups", p.counter(&IDAGetNumLinSolvSetups, "IDAGetNumLinSolvSetups")},
+            {"pattern_rebuilds", p.rebuilds}};
+}
+
+namespace detail {
+
+Eigen::VectorXd ida_residual(const CoupledModel& model, double t, const Eigen::VectorXd& Y,
+                             const Eigen::VectorXd& Yp) {
+    const Ida::Impl p(model, IdaOptions{});
+    if (Y.size() != p.N || Yp.size() != p.N)
+        throw std::invalid_argument("ida_residual: Y and Y' must have 2 (n + nv) entries");
+    Eigen::VectorXd R(p.N);
+    p.residual(t, Y.data(), Yp.data(), R.data());
+    return R;
+}
+
+Eigen::MatrixXd ida_iteration_matrix(const CoupledModel& model, double t, double cj,
+                                     const Eigen::VectorXd& Y, IdaOptions::Pattern pattern) {
+    IdaOptions o;
+    o.pattern = pattern;
+    Ida::Impl p(model, o);
+    if (Y.size() != p.N)
+        throw std::invalid_argument("ida_iteration_matrix: Y must have 2 (n + nv) entries");
+    p.build_pattern(p.elements_at(t));
+    std::vector<double> val(p.rowind.size());
+    p.fill_values(t, cj, Y.data(), val.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(p.N, p.N);
+    for (sunindextype c = 0; c < p.N; ++c)
+        for (sunindextype k = p.colptr[c]; k < p.colptr[c + 1]; ++k) J(p.rowind[k], c) = val[k];
+    return J;
+}
+
+} // namespace detail
+} // namespace trackdyn::solver

@@ -1,0 +1,74 @@
+#pragma once
+// SUNDIALS IDA (variable-order, variable-step BDF) integration of the coupled vehicle-track system,
+// independent of the Newmark/HHT scheme: the same CoupledModel in first-order residual form
+//
+//   Y = [u; y; v; yv]   (track DOFs, vehicle DOFs, their velocities)
+//   F(t, Y, Y') = [ u' - v
+//                   y' - yv
+//                   M v' + C v + K u - sum_w F_w N_w(x_w(t))
+//                   Mv yv' + Cv yv + Kv y - g + E F ] = 0
+//
+// with F_w = h(delta_w), delta_w = y_dof(w) - N_w^T u - r(x_w(t)) (Hertz or linear law) for
+// wheels with a DOF, and a constant F_w for moving forces. The linear systems are solved by KLU
+// (sparse direct) with the analytical Jacobian dF/dY + cj dF/dY' (derivation in ida.cpp).
+// SUNDIALS stays inside ida.cpp: this header does not include it.
+#include "solver/coupled.hpp"
+#include "solver/integrator.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace trackdyn::solver {
+
+struct IdaOptions {
+    double dt_out = 1e-4;    // output interval [s], > 0: step() advances the state by dt_out
+    double rtol = 1e-6;      // relative tolerance [-], > 0
+    double atol = 1e-10;     // absolute tolerance on every component of Y [m, rad, m/s], > 0
+    long max_steps = 500000; // IDA steps allowed per output interval (IDASetMaxNumSteps)
+    double max_step = 0;     // largest internal step [s]; 0: no limit
+    // Sparsity of the contact blocks of the Jacobian (see docs/ida.md, "Jacobian pattern"):
+    // Moving: only the 4 rail DOFs under each wheel; the pattern is rebuilt and KLU's symbolic
+    //         analysis redone (SUNLinSol_KLUReInit) when a wheel enters another element.
+    // Superset: each wheel DOF coupled to every rail DOF; one pattern, one analysis for the run.
+    enum class Pattern { Moving, Superset } pattern = Pattern::Moving;
+};
+
+class Ida : public Integrator {
+public:
+    // Keeps a reference to `model` (it must outlive the integrator). Throws std::invalid_argument
+    // for options out of range.
+    Ida(const CoupledModel& model, const IdaOptions& opt);
+    ~Ida() override;
+    Ida(const Ida&) = delete;
+    Ida& operator=(const Ida&) = delete;
+
+    // From a consistent state: static equilibrium (v = 0, a = 0) makes F(t0, Y, Y' = 0) = 0.
+    // Throws std::runtime_error when a SUNDIALS set-up call fails.
+    void start(const State& s) override;
+    // Advances to t + dt_out (IDASolve, IDA_NORMAL: the state at t + dt_out is interpolated from
+    // IDA's internal steps). Throws DivergenceError naming IDASolve, t and IDA's flag name.
+    void step() override;
+    const State& state() const override;
+    std::string name() const override { return "ida"; }
+    // steps, residual_evaluations, jacobian_evaluations, error_test_failures, nonlinear_failures,
+    // linear_setups, pattern_rebuilds (KLU symbolic re-analyses after the start).
+    std::map<std::string, long> statistics() const override;
+
+    struct Impl; // defined in ida.cpp; named here for the test hooks in detail::
+
+private:
+    std::unique_ptr<Impl> p_;
+};
+
+namespace detail {
+// Test hooks: the residual F(t, Y, Y') and the iteration matrix dF/dY + cj dF/dY' (dense, with
+// the given pattern) exactly as Ida evaluates them, for a finite-difference check of the Jacobian.
+// Y = [u; y; v; yv], Y' likewise.
+Eigen::VectorXd ida_residual(const CoupledModel& model, double t, const Eigen::VectorXd& Y,
+                             const Eigen::VectorXd& Yp);
+Eigen::MatrixXd ida_iteration_matrix(const CoupledModel& model, double t, double cj,
+                                     const Eigen::VectorXd& Y, IdaOptions::Pattern pattern);
+} // namespace detail
+
+} // namespace trackdyn::solver
