@@ -260,15 +260,21 @@ struct Ida::Impl {
     }
 
     int jacobian(double t, double cj, const double* Y, SUNMatrix A) {
+        bool changed = false;
         if (o.pattern == IdaOptions::Pattern::Moving) {
             const auto elem = elements_at(t);
             if (elem != pattern_element) {
                 build_pattern(elem);
-                copy_pattern(A);
-                check(SUNLinSol_KLUReInit(LS.get(), A, capacity, SUNKLU_REINIT_PARTIAL),
-                      "SUNLinSol_KLUReInit");
-                ++rebuilds;
+                changed = true;
             }
+        }
+        // IDA zeroes the matrix before calling here (SUNMatZero_Sparse clears the index arrays
+        // too): the pattern is written every time.
+        copy_pattern(A);
+        if (changed) {
+            check(SUNLinSol_KLUReInit(LS.get(), A, capacity, SUNKLU_REINIT_PARTIAL),
+                  "SUNLinSol_KLUReInit");
+            ++rebuilds;
         }
         fill_values(t, cj, Y, SUNSparseMatrix_Data(A));
         return 0;
@@ -363,6 +369,8 @@ Ida::Ida(const CoupledModel& model, const IdaOptions& opt)
         throw std::invalid_argument("IDA: rtol and atol must be > 0");
     if (opt.max_steps < 1) throw std::invalid_argument("IDA: max_steps must be >= 1");
     if (!(opt.max_step >= 0)) throw std::invalid_argument("IDA: max_step must be >= 0");
+    if (opt.max_order < 1 || opt.max_order > 5)
+        throw std::invalid_argument("IDA: max_order must lie in 1..5");
 }
 
 Ida::~Ida() = default;
@@ -413,10 +421,21 @@ void Ida::start(const State& s0) {
     void* mem = p.mem.get();
     check(IDASetErrHandlerFn(mem, &Impl::err_fn, &p), "IDASetErrHandlerFn");
     check(IDAInit(mem, &Impl::res_fn, s0.t, p.yy.get(), p.yp.get()), "IDAInit");
-    check(IDASStolerances(mem, p.o.rtol, p.o.atol), "IDASStolerances");
+    {
+        Vector atol(checked(N_VNew_Serial(p.N, p.ctx.get()), "N_VNew_Serial"));
+        double* a = N_VGetArrayPointer(atol.get());
+        const auto& tr = p.m->track();
+        const double le = tr.element_length();
+        const double wc = 2 * 3.141592653589793 * p.o.velocity_cutoff;
+        for (sunindextype i = 0; i < p.n + p.nv; ++i) a[i] = p.o.atol;
+        for (int k = 0; k < tr.rail_nodes(); ++k) a[tr.theta_dof(k)] = p.o.atol / le;
+        for (sunindextype i = 0; i < p.n + p.nv; ++i) a[p.ov + i] = a[i] * wc;
+        check(IDASVtolerances(mem, p.o.rtol, atol.get()), "IDASVtolerances");
+    }
     check(IDASetUserData(mem, &p), "IDASetUserData");
     check(IDASetMaxNumSteps(mem, p.o.max_steps), "IDASetMaxNumSteps");
     if (p.o.max_step > 0) check(IDASetMaxStep(mem, p.o.max_step), "IDASetMaxStep");
+    check(IDASetMaxOrd(mem, p.o.max_order), "IDASetMaxOrd");
 
     p.build_pattern(p.elements_at(s0.t));
     // Room for a moving pattern: per wheel at most its 4 x 4 block, 2 x 4 couplings and 1.
@@ -451,6 +470,9 @@ void Ida::step() {
         msg << "IDASolve failed at t = " << tret << " s (output step " << p.out_steps + 1
             << ", towards t = " << tout << " s): " << flag_name(flag);
         if (!p.ida_message.empty()) msg << ": " << p.ida_message;
+        if (flag == IDA_LSETUP_FAIL || flag == IDA_LSOLVE_FAIL)
+            msg << " (KLU flag " << SUNLinSolLastFlag(p.LS.get()) << ", KLU status "
+                << SUNLinSol_KLUGetCommon(p.LS.get())->status << ")";
         throw DivergenceError(msg.str(), tret, p.out_steps + 1);
     }
     ++p.out_steps;

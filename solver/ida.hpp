@@ -22,11 +22,13 @@
 namespace trackdyn::solver {
 
 struct IdaOptions {
-    double dt_out = 1e-4;    // output interval [s], > 0: step() advances the state by dt_out
-    double rtol = 1e-6;      // relative tolerance [-], > 0
-    double atol = 1e-10;     // absolute tolerance on every component of Y [m, rad, m/s], > 0
-    long max_steps = 500000; // IDA steps allowed per output interval (IDASetMaxNumSteps)
-    double max_step = 0;     // largest internal step [s]; 0: no limit
+    double dt_out = 1e-4;         // output interval [s], > 0: step() advances the state by dt_out
+    double rtol = 1e-6;           // relative tolerance [-], > 0
+    double atol = 1e-10;          // absolute tolerance on every component of Y [m, rad, m/s], > 0
+    long max_steps = 500000;      // IDA steps allowed per output interval (IDASetMaxNumSteps)
+    double max_step = 0;          // largest internal step [s]; 0: no limit
+    double velocity_cutoff = 5e3; // [Hz]
+    int max_order = 2;            // largest BDF order, 1..5 (IDASetMaxOrd); 2: A-stable, see docs
     // Sparsity of the contact blocks of the Jacobian (see docs/ida.md, "Jacobian pattern"):
     // Moving: only the 4 rail DOFs under each wheel; the pattern is rebuilt and KLU's symbolic
     //         analysis redone (SUNLinSol_KLUReInit) when a wheel enters another element.
