@@ -369,6 +369,7 @@ Ida::Ida(const CoupledModel& model, const IdaOptions& opt)
         throw std::invalid_argument("IDA: rtol and atol must be > 0");
     if (opt.max_steps < 1) throw std::invalid_argument("IDA: max_steps must be >= 1");
     if (!(opt.max_step >= 0)) throw std::invalid_argument("IDA: max_step must be >= 0");
+    if (!(opt.velocity_cutoff > 0)) throw std::invalid_argument("IDA: velocity_cutoff must be > 0");
     if (opt.max_order < 1 || opt.max_order > 5)
         throw std::invalid_argument("IDA: max_order must lie in 1..5");
 }
@@ -421,6 +422,12 @@ void Ida::start(const State& s0) {
     void* mem = p.mem.get();
     check(IDASetErrHandlerFn(mem, &Impl::err_fn, &p), "IDASetErrHandlerFn");
     check(IDAInit(mem, &Impl::res_fn, s0.t, p.yy.get(), p.yp.get()), "IDAInit");
+    // Absolute tolerances per component. A rotation error of atol / le moves the rail by about
+    // atol across an element. Velocities: a tolerance of omega_c times the displacement's lets
+    // the error test ignore velocity ringing of modes above the cutoff (their displacement stays
+    // below atol); with one atol for all, the undamped high rail rotation modes, rung by the load
+    // crossing the nodes, held IDA to steps of 1 us (measured, docs/ida.md). Vehicle pitch DOFs
+    // keep atol (in rad; pitch ~ displacement / wheelbase, a metre or more).
     {
         Vector atol(checked(N_VNew_Serial(p.N, p.ctx.get()), "N_VNew_Serial"));
         double* a = N_VGetArrayPointer(atol.get());

@@ -22,13 +22,19 @@
 namespace trackdyn::solver {
 
 struct IdaOptions {
-    double dt_out = 1e-4;         // output interval [s], > 0: step() advances the state by dt_out
-    double rtol = 1e-6;           // relative tolerance [-], > 0
-    double atol = 1e-10;          // absolute tolerance on every component of Y [m, rad, m/s], > 0
-    long max_steps = 500000;      // IDA steps allowed per output interval (IDASetMaxNumSteps)
-    double max_step = 0;          // largest internal step [s]; 0: no limit
-    double velocity_cutoff = 5e3; // [Hz]
-    int max_order = 2;            // largest BDF order, 1..5 (IDASetMaxOrd); 2: A-stable, see docs
+    double dt_out = 1e-4;    // output interval [s], > 0: step() advances the state by dt_out
+    double rtol = 1e-6;      // relative tolerance [-], > 0
+    double atol = 1e-10;     // absolute tolerance on displacements [m], > 0. Rotations get
+                             // atol / element length [rad]; velocities 2 pi velocity_cutoff times
+                             // their displacement's tolerance [m/s, rad/s] (IDASVtolerances).
+    long max_steps = 500000; // IDA steps allowed per output interval (IDASetMaxNumSteps), >= 1
+    double max_step = 0;     // largest internal step [s], >= 0; 0: no limit
+    // [Hz], > 0: velocity errors of modes above this frequency are not resolved (the undamped
+    // high rail modes that the moving load rings would otherwise force micro-second steps).
+    double velocity_cutoff = 5e3;
+    // Largest BDF order, 1..5 (IDASetMaxOrd). 2 (A-stable) by default: BDF 3-5 are unstable near
+    // the imaginary axis where the undamped rail modes lie, and took 10x more steps (docs/ida.md).
+    int max_order = 2;
     // Sparsity of the contact blocks of the Jacobian (see docs/ida.md, "Jacobian pattern"):
     // Moving: only the 4 rail DOFs under each wheel; the pattern is rebuilt and KLU's symbolic
     //         analysis redone (SUNLinSol_KLUReInit) when a wheel enters another element.
