@@ -163,7 +163,8 @@ TEST_CASE("IDA and Newmark agree: unsprung mass over a cosine dip", "[solver][id
     o.pattern = pattern;
     solver::Ida ida(m, o);
     const auto a = run(m, ida, dt_out);
-    const auto b = run_newmark(m, dt_out, 10); // Newmark at 10 us: period error 4e-5 at 1 kHz
+    const auto b =
+        run_newmark(m, dt_out, 10); // Newmark at 10 us: period error (w dt)^2/12 = 3e-4 at 1 kHz
     const auto st = ida.statistics();
     std::printf("unsprung mass (%s): peak F ida %.6g N, newmark %.6g N; rms rel %.3g; "
                 "ida %.3g s (%ld steps, %ld res, %ld jac, %ld etf, %ld ncf, %ld rebuilds), "
