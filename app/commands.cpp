@@ -65,10 +65,10 @@ CaseArgs parse_case_args(const Args& args, const std::string& command, bool case
         throw std::invalid_argument("HELP:" + o.str());
     }
     if (a.case_file.empty() && !case_optional)
-    if (a.case_file.empty())
-        throw std::invalid_argument("trackdyn " + command +
-                                    ": no case file given (usage: trackdyn " + command +
-                                    " CASE.ini [--out DIR] [--set KEY=VALUE])");
+        if (a.case_file.empty())
+            throw std::invalid_argument("trackdyn " + command +
+                                        ": no case file given (usage: trackdyn " + command +
+                                        " CASE.ini [--out DIR] [--set KEY=VALUE])");
     return a;
 }
 

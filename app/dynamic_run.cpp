@@ -4,12 +4,9 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "fem/closed_forms.hpp"
+#include "solver/ida.hpp"
 #include "solver/newmark.hpp"
 #include "solver/statics.hpp"
-#if __has_include("solver/ida.hpp")
-#include "solver/ida.hpp"
-#define TRACKDYN_HAVE_IDA 1
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -265,15 +262,12 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
 
     std::unique_ptr<solver::Integrator> integ;
     if (s.method == "ida") {
-#ifdef TRACKDYN_HAVE_IDA
         solver::IdaOptions o;
         o.dt_out = s.dt;
         o.rtol = cv.number("solver.rtol");
         o.atol = cv.number("solver.atol");
+        o.max_steps = *cv.integer_opt("solver.max_steps");
         integ = std::make_unique<solver::Ida>(model, o);
-#else
-        throw CaseError(cv.where("solver.method") + "this build has no IDA integrator");
-#endif
     } else {
         solver::NewmarkOptions o;
         if (s.method == "hht") {

@@ -136,6 +136,12 @@ void add_dynamics_keys(std::vector<KeySpec>& keys) {
     keys.push_back(num("solver.atol", dim::none, "-", "1e-10",
                        "IDA absolute tolerance (SI units of each state)"));
 
+    {
+        KeySpec k = mk("solver.max_steps", Kind::Integer, dim::none, "-", "500000", 1, false,
+                       "IDA: internal steps allowed per output step before the run stops");
+        keys.push_back(k);
+    }
+
     // [output]
     {
         KeySpec k = mk("output.every", Kind::Integer, dim::none, "-", "1", 1, false,
