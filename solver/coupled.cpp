@@ -14,8 +14,8 @@ CoupledModel::CoupledModel(const fem::TrackModel& track, vehicle::Vehicle veh,
     : track_(&track), sys_(fem::assemble_sparse(track)), veh_(std::move(veh)), law_(law),
       irr_(std::move(irr)), speed_(speed), x_start_(x_start) {}
 
-CoupledModel::Shape CoupledModel::shape(int w, double t) const {
-    const auto p = track_->locate(wheel_x(w, t));
+CoupledModel::Shape CoupledModel::shape(int w, double t, double origin) const {
+    const auto p = track_->locate(wheel_x(w, t) - origin);
     return {track_->element_dofs(p.element), track_->shape(p)};
 }
 

@@ -37,7 +37,8 @@ public:
         std::array<int, 4> dofs;
         fem::Vec4 n;
     };
-    Shape shape(int w, double t) const;
+    // `origin` [m]: where the model's x = 0 lies on the route (a moving window; 0 otherwise).
+    Shape shape(int w, double t, double origin = 0) const;
     double rail_under(const Shape& s, const Eigen::VectorXd& u) const {
         double v = 0;
         for (int i = 0; i < 4; ++i) v += s.n[i] * u[s.dofs[i]];

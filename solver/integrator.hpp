@@ -31,6 +31,9 @@ public:
     virtual void step() = 0;
     virtual const State& state() const = 0;
     virtual std::string name() const = 0;
+    // Where the model's x = 0 lies on the route [m]: non-zero only for a moving window, whose state
+    // vectors are then in window coordinates.
+    virtual double origin() const { return 0; }
     // Counters for the summary (steps, residual evaluations, ...).
     virtual std::map<std::string, long> statistics() const = 0;
 };

@@ -1,6 +1,7 @@
 #include "solver/newmark.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -15,68 +16,160 @@ NewmarkOptions NewmarkOptions::hht(double dt, double alpha) {
     return o;
 }
 
+namespace {
+bool same_stack(const fem::SupportStack& a, const fem::SupportStack& b) {
+    return a.rail_k == b.rail_k && a.pad_k == b.pad_k && a.pad_c == b.pad_c &&
+           a.sleeper_m == b.sleeper_m && a.sleeper_k == b.sleeper_k && a.ballast_k == b.ballast_k &&
+           a.ballast_c == b.ballast_c && a.ballast_m == b.ballast_m && a.shear_k == b.shear_k &&
+           a.shear_c == b.shear_c && a.subgrade_k == b.subgrade_k && a.subgrade_c == b.subgrade_c;
+}
+} // namespace
+
 Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     : m_(&model), o_(opt), k_(opt.dt, opt.gamma, opt.beta, opt.alpha) {
     const double al = o_.alpha;
-    const double a0_ = k_.c0, a1_ = k_.c1;
     const auto& sys = model.system();
-    const Eigen::SparseMatrix<double> A = a0_ * sys.M + (1 + al) * (a1_ * sys.C + sys.K);
-    track_.compute(A);
-    if (track_.info() != Eigen::Success)
-        throw std::runtime_error("Newmark: the effective track matrix could not be factorised");
+    const Eigen::SparseMatrix<double> A = k_.c0 * sys.M + (1 + al) * (k_.c1 * sys.C + sys.K);
+    track_.compute(A); // throws when A is not positive definite
+    const int p = track_.bandwidth();
+    Mb_ = BandedSym(sys.M, p);
+    Cb_ = BandedSym(sys.C, p);
+    if (al != 0) Kb_ = BandedSym(sys.K, p);
+
     const auto& v = model.vehicle();
-    const int nv = v.dofs, W = model.wheels();
+    const int nv = v.dofs, W = model.wheels(), n = model.track().dofs();
     Eigen::MatrixXd E = Eigen::MatrixXd::Zero(nv, W);
     for (int w = 0; w < W; ++w)
         if (!model.is_force(w)) E(v.wheels[w].dof, w) = 1;
     if (nv > 0) {
-        const Eigen::MatrixXd Av = a0_ * v.M + (1 + al) * (a1_ * v.C + v.K);
+        const Eigen::MatrixXd Av = k_.c0 * v.M + (1 + al) * (k_.c1 * v.C + v.K);
         vehicle_inv_ = Av.inverse();
         Y_ = -vehicle_inv_ * E;
     }
-    rhs_.resize(model.track().dofs(), W + 1);
+    pm_.resize(n);
+    pc_.resize(n);
+    r_.resize(n);
+    x0_.resize(n);
+    tmp_.resize(n);
+    const int slots = 8 + 8 * W;
+    columns_.resize(n, slots);
+    dof_of_slot_.assign(slots, -1);
+    last_use_.assign(slots, -1);
+
+    if (o_.window_shift_at > 0) {
+        const auto& spec = model.track().spec();
+        for (const auto& s : spec.supports)
+            if (!same_stack(s, spec.supports.front()))
+                throw std::invalid_argument(
+                    "a moving window needs identical support stacks at every "
+                    "sleeper (per-sleeper changes need the full model)");
+        const auto& t = model.track();
+        bay_dofs_ = t.w_dof(t.sleeper_node(1)) - t.w_dof(t.sleeper_node(0));
+    }
+}
+
+const double* Newmark::column(int dof) {
+    auto it = slot_of_.find(dof);
+    int slot;
+    if (it != slot_of_.end()) {
+        slot = it->second;
+    } else {
+        slot = static_cast<int>(std::min_element(last_use_.begin(), last_use_.end()) -
+                                last_use_.begin());
+        if (dof_of_slot_[slot] >= 0) slot_of_.erase(dof_of_slot_[slot]);
+        dof_of_slot_[slot] = dof;
+        slot_of_[dof] = slot;
+        auto c = columns_.col(slot);
+        c.setZero();
+        c[dof] = 1;
+        track_.solve_in_place(c.data());
+        ++column_solves_;
+    }
+    last_use_[slot] = step_ + 1;
+    return columns_.col(slot).data();
 }
 
 void Newmark::start(const State& s) {
     s_ = s;
     step_ = 0;
-    const int n = m_->track().dofs();
-    f_prev_ = Eigen::VectorXd::Zero(n);
-    for (int w = 0; w < m_->wheels(); ++w) {
-        const auto sh = m_->shape(w, s.t);
-        for (int i = 0; i < 4; ++i) f_prev_[sh.dofs[i]] += s.F[w] * sh.n[i];
-    }
+    origin_ = 0;
+    prev_shape_.resize(m_->wheels());
+    for (int w = 0; w < m_->wheels(); ++w) prev_shape_[w] = m_->shape(w, s.t, origin_);
     force_scale_ = std::max(1.0, s.F.cwiseAbs().maxCoeff());
 }
 
-void Newmark::step() {
-    const auto& sys = m_->system();
-    const auto& veh = m_->vehicle();
-    const double al = o_.alpha, t1 = s_.t + o_.dt;
-    const double a0_ = k_.c0, a1_ = k_.c1, a2_ = k_.c2, a3_ = k_.c3, b1_ = k_.b1, b2_ = k_.b2;
-    const int W = m_->wheels(), nv = veh.dofs;
-
-    // Track right-hand side without the contact forces at n+1.
-    const Eigen::VectorXd pm = a0_ * s_.u + a2_ * s_.v + a3_ * s_.a;
-    Eigen::VectorXd pc = (1 + al) * (a1_ * s_.u - b1_ * s_.v - b2_ * s_.a);
-    if (al != 0) pc += al * s_.v;
-    Eigen::VectorXd r = sys.M * pm + sys.C * pc - al * f_prev_;
-    if (al != 0) r += al * (sys.K * s_.u);
-
-    std::vector<CoupledModel::Shape> sh(W);
-    rhs_.setZero();
-    rhs_.col(0) = r;
-    for (int w = 0; w < W; ++w) {
-        sh[w] = m_->shape(w, t1);
-        for (int i = 0; i < 4; ++i) rhs_(sh[w].dofs[i], w + 1) += sh[w].n[i];
+void Newmark::shift_window() {
+    const int n = static_cast<int>(s_.u.size()), b = bay_dofs_;
+    for (Eigen::VectorXd* x : {&s_.u, &s_.v, &s_.a}) {
+        double* d = x->data();
+        std::copy(d + b, d + n, d);
+        std::fill(d + n - b, d + n, 0.0);
     }
-    sol_ = track_.solve(rhs_);
+    origin_ += m_->track().spec().spacing;
+    for (int w = 0; w < m_->wheels(); ++w) prev_shape_[w] = m_->shape(w, s_.t, origin_);
+    ++shifts_;
+}
+
+void Newmark::step() {
+    const auto& veh = m_->vehicle();
+    const double al = o_.alpha, t1 = s_.t + o_.dt, g1 = 1 + al;
+    const double c0 = k_.c0, c1 = k_.c1, c2 = k_.c2, c3 = k_.c3, b1 = k_.b1, b2 = k_.b2;
+    const int W = m_->wheels(), nv = veh.dofs, n = static_cast<int>(s_.u.size());
+    double* u = s_.u.data();
+    double* v = s_.v.data();
+    double* a = s_.a.data();
+
+    // Track right-hand side without the contact forces at n+1:
+    // r = M (c0 u + c2 v + c3 a) + C ((1+al)(c1 u - b1 v - b2 a) + al v) + al K u - al f_n.
+    double* pm = pm_.data();
+    double* pc = pc_.data();
+    for (int i = 0; i < n; ++i) {
+        pm[i] = c0 * u[i] + c2 * v[i] + c3 * a[i];
+        pc[i] = g1 * (c1 * u[i] - b1 * v[i] - b2 * a[i]) + al * v[i];
+    }
+    BandedSym::multiply2(Mb_, pm, Cb_, pc, r_.data());
+    if (al != 0) {
+        Kb_.multiply(u, tmp_.data());
+        r_ += al * tmp_;
+        for (int w = 0; w < W; ++w)
+            for (int i = 0; i < 4; ++i)
+                r_[prev_shape_[w].dofs[i]] -= al * s_.F[w] * prev_shape_[w].n[i];
+    }
+    x0_ = r_;
+    track_.solve_in_place(x0_.data());
+
+    // The contact points at n+1 and the influence columns of their DOFs.
+    std::vector<CoupledModel::Shape> sh(W);
+    std::vector<std::array<const double*, 4>> col(W);
+    for (int w = 0; w < W; ++w) {
+        sh[w] = m_->shape(w, t1, origin_);
+        for (int i = 0; i < 4; ++i) col[w][i] = column(sh[w].dofs[i]);
+    }
+    // N_w^T z_k = sum_j n_kj (A^-1 e_(d_kj)) . N_w
+    auto compliance = [&](int w, int k) {
+        double c = 0;
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int i = 0; i < 4; ++i) s += sh[w].n[i] * col[k][j][sh[w].dofs[i]];
+            c += sh[k].n[j] * s;
+        }
+        return c;
+    };
+    Eigen::VectorXd F = s_.F;
+    // Moving forces are part of x0.
+    for (int w = 0; w < W; ++w)
+        if (m_->is_force(w))
+            for (int j = 0; j < 4; ++j) {
+                const double f = g1 * F[w] * sh[w].n[j];
+                const double* c = col[w][j];
+                for (int i = 0; i < n; ++i) x0_[i] += f * c[i];
+            }
 
     // Vehicle right-hand side without the contact forces at n+1.
     Eigen::VectorXd y0;
     if (nv > 0) {
-        Eigen::VectorXd rv = veh.gravity + veh.M * (a0_ * s_.y + a2_ * s_.yv + a3_ * s_.ya) +
-                             (1 + al) * veh.C * (a1_ * s_.y - b1_ * s_.yv - b2_ * s_.ya);
+        Eigen::VectorXd rv = veh.gravity + veh.M * (c0 * s_.y + c2 * s_.yv + c3 * s_.ya) +
+                             g1 * veh.C * (c1 * s_.y - b1 * s_.yv - b2 * s_.ya);
         if (al != 0) {
             rv += al * (veh.C * s_.yv + veh.K * s_.y);
             for (int w = 0; w < W; ++w)
@@ -85,22 +178,15 @@ void Newmark::step() {
         y0 = vehicle_inv_ * rv;
     }
 
-    // delta = d0 + D F over the contact wheels; moving forces enter with their fixed F.
-    Eigen::VectorXd F = s_.F;
-    Eigen::VectorXd d0(W), rr(W);
+    // delta = d0 + D F over the contact wheels.
+    Eigen::VectorXd d0 = Eigen::VectorXd::Zero(W);
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(W, W);
-    Eigen::VectorXd x0 = sol_.col(0);
-    for (int w = 0; w < W; ++w)
-        if (m_->is_force(w)) x0 += (1 + al) * F[w] * sol_.col(w + 1);
     for (int w = 0; w < W; ++w) {
-        rr[w] = m_->irregularity().at(m_->wheel_x(w, t1));
         if (m_->is_force(w)) continue;
         const int dof = veh.wheels[w].dof;
-        d0[w] = y0[dof] - m_->rail_under(sh[w], x0) - rr[w];
-        for (int k = 0; k < W; ++k) {
-            if (m_->is_force(k)) continue;
-            D(w, k) = (1 + al) * (Y_(dof, k) - m_->rail_under(sh[w], sol_.col(k + 1)));
-        }
+        d0[w] = y0[dof] - m_->rail_under(sh[w], x0_) - m_->irregularity().at(m_->wheel_x(w, t1));
+        for (int k = 0; k < W; ++k)
+            if (!m_->is_force(k)) D(w, k) = g1 * (Y_(dof, k) - compliance(w, k));
     }
     // Newton with backtracking on |R|: R(F) = F - h(d0 + D F).
     auto residual = [&](const Eigen::VectorXd& f, Eigen::VectorXd& R, Eigen::VectorXd& slope) {
@@ -145,19 +231,32 @@ void Newmark::step() {
     newton_last_ = it;
     newton_total_ += it;
 
-    // Update the state.
-    Eigen::VectorXd u1 = x0;
+    // u1 = x0 + (1 + alpha) sum F_w z_w, then the Newmark update, in one pass.
     for (int w = 0; w < W; ++w)
-        if (!m_->is_force(w)) u1 += (1 + al) * F[w] * sol_.col(w + 1);
-    const Eigen::VectorXd a1 = a0_ * (u1 - s_.u) - a2_ * s_.v - a3_ * s_.a;
-    s_.v += o_.dt * ((1 - o_.gamma) * s_.a + o_.gamma * a1);
-    s_.a = a1;
-    s_.u = u1;
+        if (!m_->is_force(w))
+            for (int j = 0; j < 4; ++j) {
+                const double f = g1 * F[w] * sh[w].n[j];
+                const double* c = col[w][j];
+                for (int i = 0; i < n; ++i) x0_[i] += f * c[i];
+            }
+    const double* u1 = x0_.data();
+    const double dtg = o_.dt * o_.gamma, dtg1 = o_.dt * (1 - o_.gamma);
+    double umax = 0;
+    bool nonfinite = false;
+    for (int i = 0; i < n; ++i) {
+        const double a1 = c0 * (u1[i] - u[i]) - c2 * v[i] - c3 * a[i];
+        v[i] += dtg1 * a[i] + dtg * a1;
+        a[i] = a1;
+        u[i] = u1[i];
+        const double au = std::abs(u1[i]);
+        umax = au > umax ? au : umax;
+        nonfinite |= !(au <= 1e300); // true for NaN and Inf
+    }
     if (nv > 0) {
         Eigen::VectorXd y1 = y0;
         for (int w = 0; w < W; ++w)
-            if (!m_->is_force(w)) y1 += (1 + al) * F[w] * Y_.col(w);
-        const Eigen::VectorXd ya1 = a0_ * (y1 - s_.y) - a2_ * s_.yv - a3_ * s_.ya;
+            if (!m_->is_force(w)) y1 += g1 * F[w] * Y_.col(w);
+        const Eigen::VectorXd ya1 = c0 * (y1 - s_.y) - c2 * s_.yv - c3 * s_.ya;
         s_.yv += o_.dt * ((1 - o_.gamma) * s_.ya + o_.gamma * ya1);
         s_.ya = ya1;
         s_.y = y1;
@@ -167,23 +266,24 @@ void Newmark::step() {
     s_.F = F;
     s_.t = t1;
     ++step_;
-    f_prev_.setZero();
-    for (int w = 0; w < W; ++w)
-        for (int i = 0; i < 4; ++i) f_prev_[sh[w].dofs[i]] += F[w] * sh[w].n[i];
+    prev_shape_ = sh;
 
-    if (!s_.u.allFinite() || !F.allFinite() || (nv > 0 && !s_.y.allFinite())) {
+    const bool finite = !nonfinite && F.allFinite() && (nv == 0 || s_.y.allFinite());
+    if (!finite) {
         std::ostringstream msg;
         msg << "the integration diverged at t = " << t1 << " s (step " << step_ << "): non-finite "
-            << (!F.allFinite() ? "contact force" : "displacement");
+            << (!F.allFinite()
+                    ? "contact force"
+                    : (nv > 0 && !s_.y.allFinite() ? "vehicle displacement" : "rail displacement"));
         throw DivergenceError(msg.str(), t1, step_);
     }
-    const double umax = s_.u.cwiseAbs().maxCoeff();
     if (umax > 1.0) {
         std::ostringstream msg;
         msg << "the integration diverged at t = " << t1 << " s (step " << step_
             << "): rail displacement " << umax << " m exceeds 1 m";
         throw DivergenceError(msg.str(), t1, step_);
     }
+    if (o_.window_shift_at > 0 && m_->wheel_x(0, t1) - origin_ > o_.window_shift_at) shift_window();
 }
 
 } // namespace trackdyn::solver

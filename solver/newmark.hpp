@@ -1,15 +1,22 @@
 #pragma once
 // Newmark / HHT-alpha integration of the coupled vehicle-track system with the factor-once
-// scheme: the effective track matrix A = a0 M + (1 + alpha)(a1 C + K) is factorised once; each
-// contact force is a load at its moving contact point. Per step: one solve with W + 1 right-hand
-// sides (the contact-free state x0 and z_w = A^-1 N_w), then Newton on the W contact forces with
-// u = x0 + (1 + alpha) sum F_w z_w. No re-assembly, no refactorisation.
+// scheme (ARCHITECTURE.md, "What makes the stepping fast"):
+//  - the effective track matrix A = c0 M + (1 + alpha)(c1 C + K) is factorised once (banded LDL^T);
+//  - each contact force is a load at its moving contact point: u = x0 + (1 + alpha) sum F_w z_w
+//  with
+//    x0 = A^-1 r (one solve per step) and z_w = A^-1 N_w = sum_i n_wi A^-1 e_(d_wi). The columns
+//    A^-1 e_d for the DOFs under the wheels are computed when a wheel first reaches them and cached
+//    (a wheel stays on an element for tens of steps), so a step costs one solve, not W + 1;
+//  - Newton on the W contact forces with the W x W compliance from the cached columns.
+// No re-assembly, no refactorisation. Optionally a moving window: the model is a fixed stretch of
+// homogeneous track that shifts by one sleeper bay (the state vectors move by one bay's DOFs)
+// whenever the front wheel passes `window_shift_at`, so cost and memory do not grow with the route.
+#include "solver/banded.hpp"
 #include "solver/coupled.hpp"
 #include "solver/integrator.hpp"
 #include "solver/newmark_scheme.hpp"
 
-#include <Eigen/SparseCholesky>
-#include <stdexcept>
+#include <unordered_map>
 
 namespace trackdyn::solver {
 
@@ -20,6 +27,9 @@ struct NewmarkOptions {
     double beta = 0.25; // used when alpha == 0
     int newton_max = 50;
     double newton_tol = 1e-10; // relative to the largest static wheel load
+    // Moving window: when > 0, the model shifts back by one bay each time the front wheel's
+    // position in the model passes this x [m]. Needs identical support stacks at every sleeper.
+    double window_shift_at = 0;
     // HHT: beta = (1 - alpha)^2 / 4, gamma = (1 - 2 alpha) / 2.
     static NewmarkOptions hht(double dt, double alpha);
 };
@@ -31,24 +41,38 @@ public:
     void step() override;                // advances by dt; throws DivergenceError
     const State& state() const override { return s_; }
     std::string name() const override { return o_.alpha != 0 ? "hht" : "newmark"; }
+    double origin() const override { return origin_; }
     std::map<std::string, long> statistics() const override {
-        return {{"steps", step_}, {"newton_iterations", newton_total_}};
+        return {{"steps", step_},
+                {"newton_iterations", newton_total_},
+                {"influence_solves", column_solves_},
+                {"window_shifts", shifts_}};
     }
     long steps() const { return step_; }
     int newton_iterations() const { return newton_last_; }
+    const BandedLDLT& factor() const { return track_; }
 
 private:
+    const double* column(int dof); // A^-1 e_dof, cached
+    void shift_window();
     const CoupledModel* m_;
     NewmarkOptions o_;
     NewmarkCoefficients k_;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
-        track_;
+    BandedLDLT track_;
+    BandedSym Mb_, Cb_, Kb_;
     Eigen::MatrixXd vehicle_inv_; // A_v^-1
     Eigen::MatrixXd Y_;           // A_v^-1 (-E)
     State s_;
-    Eigen::VectorXd f_prev_; // track load vector of the previous step (HHT)
-    Eigen::MatrixXd rhs_, sol_;
-    long step_ = 0;
+    std::vector<CoupledModel::Shape> prev_shape_; // for HHT's f_n and the window shift
+    Eigen::VectorXd pm_, pc_, r_, x0_, tmp_;
+    // Column cache: dof -> slot; slots hold A^-1 e_dof.
+    std::unordered_map<int, int> slot_of_;
+    std::vector<int> dof_of_slot_;
+    std::vector<long> last_use_;
+    Eigen::MatrixXd columns_;
+    int bay_dofs_ = 0;
+    double origin_ = 0;
+    long step_ = 0, column_solves_ = 0, shifts_ = 0;
     int newton_last_ = 0;
     long newton_total_ = 0;
     double force_scale_ = 1;

@@ -1,0 +1,70 @@
+// The banded LDL^T kernel against Eigen's SimplicialLDLT on the track's own effective matrices:
+// a specialised kernel is only acceptable if it gives the library's answer.
+#include "fem/track.hpp"
+#include "solver/banded.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <catch2/catch.hpp>
+#include <random>
+
+using namespace trackdyn;
+
+namespace {
+fem::TrackSpec track(int sleepers, int epb, double ballast_m, double shear_k) {
+    fem::TrackSpec t;
+    t.sleepers = sleepers;
+    t.elements_per_bay = epb;
+    fem::SupportStack s;
+    s.ballast_m = ballast_m;
+    s.subgrade_k = 80e6;
+    s.subgrade_c = 30e3;
+    s.shear_k = shear_k;
+    t.supports.assign(sleepers, s);
+    return t;
+}
+} // namespace
+
+TEST_CASE("banded LDL^T solves like Eigen's SimplicialLDLT", "[solver][banded]") {
+    const auto [ballast_m, shear_k] = GENERATE(std::pair{0.0, 0.0}, std::pair{500.0, 7e7});
+    const int epb = GENERATE(1, 4);
+    const fem::TrackModel m(track(41, epb, ballast_m, shear_k));
+    const auto sys = fem::assemble_sparse(m);
+    const double dt = 5e-5, c0 = 4 / (dt * dt), c1 = 2 / dt;
+    const Eigen::SparseMatrix<double> A = c0 * sys.M + c1 * sys.C + sys.K;
+    const solver::BandedLDLT b(A);
+    CHECK(b.bandwidth() == solver::half_bandwidth(A));
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ref(A);
+    REQUIRE(ref.info() == Eigen::Success);
+    std::mt19937_64 rng(42);
+    Eigen::VectorXd rhs(A.rows());
+    for (Eigen::Index i = 0; i < rhs.size(); ++i)
+        rhs[i] = static_cast<double>(rng() % 2001) - 1000.0;
+    const Eigen::VectorXd x = b.solve(rhs), xr = ref.solve(rhs);
+    // Both are backward stable; the matrix's condition number (about 1e8 here) bounds the
+    // difference: 1e-8 relative is far above round-off times cond and far below any real error.
+    CHECK((x - xr).norm() <= 1e-8 * xr.norm());
+    // And the residual itself.
+    CHECK((A * x - rhs).norm() <= 1e-10 * rhs.norm());
+}
+
+TEST_CASE("banded symmetric products equal the sparse products", "[solver][banded]") {
+    const fem::TrackModel m(track(21, 4, 300.0, 5e7));
+    const auto sys = fem::assemble_sparse(m);
+    const int p = solver::half_bandwidth(sys.M + sys.C + sys.K);
+    const solver::BandedSym M(sys.M, p), C(sys.C, p);
+    Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(sys.M.rows(), -1, 2), z = x.array().sin();
+    Eigen::VectorXd y(x.size());
+    M.multiply(x.data(), y.data());
+    CHECK((y - sys.M * x).norm() <= 1e-13 * (sys.M * x).norm()); // same sums, reordered
+    solver::BandedSym::multiply2(M, x.data(), C, z.data(), y.data());
+    const Eigen::VectorXd ref = sys.M * x + sys.C * z;
+    CHECK((y - ref).norm() <= 1e-13 * ref.norm());
+}
+
+TEST_CASE("banded LDL^T refuses a matrix that is not positive definite", "[solver][banded]") {
+    Eigen::SparseMatrix<double> A(3, 3);
+    A.insert(0, 0) = 1;
+    A.insert(1, 1) = -1;
+    A.insert(2, 2) = 1;
+    CHECK_THROWS_WITH(solver::BandedLDLT(A), Catch::Contains("not positive definite"));
+}
