@@ -3,6 +3,7 @@
 // in the same run so that every claim is a ratio. Run: bench/run.sh (writes JSON).
 #include "fem/track.hpp"
 #include "geometry/defects.hpp"
+#include "solver/banded.hpp"
 #include "solver/coupled.hpp"
 #include "solver/newmark.hpp"
 #include "vehicle/vehicle.hpp"
@@ -99,6 +100,35 @@ void BM_Floor(benchmark::State& st) {
     per_dof(st, A.rows());
 }
 
+// The same floor with trackdyn's banded kernel (the one the integrator uses).
+void BM_FloorBanded(benchmark::State& st) {
+    Case c(st.range(0), Veh::Force);
+    const auto& s = c.model.system();
+    td::solver::NewmarkCoefficients k(3.5e-5, 0.5, 0.25, 0);
+    Eigen::SparseMatrix<double> A = k.c0 * s.M + k.c1 * s.C + s.K;
+    td::solver::BandedLDLT f(A);
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows());
+    for (auto _ : st) {
+        f.solve_in_place(x.data());
+        benchmark::DoNotOptimize(x.data());
+    }
+    per_dof(st, A.rows());
+}
+
+// The right-hand side product of a step: y = M x + C z on the band.
+void BM_RhsProduct(benchmark::State& st) {
+    Case c(st.range(0), Veh::Force);
+    const auto& s = c.model.system();
+    const int p = td::solver::half_bandwidth(s.M + s.C + s.K);
+    td::solver::BandedSym M(s.M, p), C(s.C, p);
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(s.M.rows()), z = x, y = x;
+    for (auto _ : st) {
+        td::solver::BandedSym::multiply2(M, x.data(), C, z.data(), y.data());
+        benchmark::DoNotOptimize(y.data());
+    }
+    per_dof(st, s.M.rows());
+}
+
 void BM_Assembly(benchmark::State& st) {
     Case c(st.range(0), Veh::Force);
     for (auto _ : st) {
@@ -153,6 +183,8 @@ void BM_NaiveStep(benchmark::State& st) {
 
 #define SIZES Arg(2000)->Arg(20000)->Arg(200000)->Unit(benchmark::kMicrosecond)
 BENCHMARK(BM_Floor)->SIZES;
+BENCHMARK(BM_FloorBanded)->SIZES;
+BENCHMARK(BM_RhsProduct)->SIZES;
 BENCHMARK(BM_Assembly)->SIZES;
 BENCHMARK(BM_Factorisation)->SIZES;
 BENCHMARK(BM_Step<Veh::Force>)->Name("BM_Step/force")->SIZES;

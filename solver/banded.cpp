@@ -52,7 +52,8 @@ void BandedLDLT::compute(const Eigen::SparseMatrix<double>& A) {
     for (int i = 0; i < n; ++i) dinv_[i] = 1.0 / D[i];
 }
 
-void BandedLDLT::solve_in_place(double* x) const {
+// Generic substitution (any bandwidth).
+void BandedLDLT::solve_any(double* x) const {
     const int n = n_, p = p_;
     const double* L = L_.data();
     // Forward: L y = b (rows of L are contiguous; the first p rows are zero-padded on the left).
@@ -68,7 +69,6 @@ void BandedLDLT::solve_in_place(double* x) const {
         for (int k = 0; k < p; ++k) s += Li[k] * xi[k];
         x[i] -= s;
     }
-    // Diagonal.
     for (int i = 0; i < n; ++i) x[i] *= dinv_[i];
     // Backward: L^T x = z, column-oriented on the rows of L.
     for (int i = n - 1; i >= p; --i) {
@@ -83,56 +83,166 @@ void BandedLDLT::solve_in_place(double* x) const {
     }
 }
 
+// The same with the bandwidth known at compile time: the inner loops unroll, and the forward
+// sweep folds the diagonal scaling in; only the term in x[i-1] is on the critical path.
+template <int P> void BandedLDLT::solve_fixed(double* x) const {
+    const int n = n_;
+    const double* L = L_.data();
+    const double* di = dinv_.data();
+    // x[-P..-1] are treated as 0: the padded first rows of L are zero, so a small head loop
+    // with explicit bounds suffices.
+    for (int i = 0; i < P && i < n; ++i) {
+        double s = x[i];
+        for (int k = P - i; k < P; ++k) s -= L[i * P + k] * x[i - P + k];
+        x[i] = s;
+    }
+    for (int i = P; i < n; ++i) {
+        const double* Li = L + static_cast<std::size_t>(i) * P;
+        const double* xi = x + i - P;
+        double s = 0;
+        for (int k = 0; k < P - 1; ++k) s += Li[k] * xi[k];
+        x[i] = (x[i] - s) - Li[P - 1] * xi[P - 1];
+    }
+    for (int i = 0; i < n; ++i) x[i] *= di[i];
+    for (int i = n - 1; i >= P; --i) {
+        const double* Li = L + static_cast<std::size_t>(i) * P;
+        double* xi = x + i - P;
+        const double xv = x[i];
+        for (int k = 0; k < P; ++k) xi[k] -= Li[k] * xv;
+    }
+    for (int i = std::min(P, n) - 1; i >= 0; --i) {
+        const double xv = x[i];
+        for (int k = P - i; k < P; ++k) x[i - P + k] -= L[i * P + k] * xv;
+    }
+}
+
+void BandedLDLT::solve_in_place(double* x) const {
+    switch (p_) {
+    case 1:
+        return solve_fixed<1>(x);
+    case 2:
+        return solve_fixed<2>(x);
+    case 3:
+        return solve_fixed<3>(x);
+    case 4:
+        return solve_fixed<4>(x);
+    case 5:
+        return solve_fixed<5>(x);
+    case 6:
+        return solve_fixed<6>(x);
+    case 7:
+        return solve_fixed<7>(x);
+    case 8:
+        return solve_fixed<8>(x);
+    case 9:
+        return solve_fixed<9>(x);
+    case 10:
+        return solve_fixed<10>(x);
+    case 11:
+        return solve_fixed<11>(x);
+    case 12:
+        return solve_fixed<12>(x);
+    default:
+        return solve_any(x);
+    }
+}
+
 BandedSym::BandedSym(const Eigen::SparseMatrix<double>& A, int p)
     : n_(static_cast<int>(A.rows())), p_(p) {
-    lo_.assign(static_cast<std::size_t>(n_) * p_, 0.0);
-    d_.assign(n_, 0.0);
+    const int w = 2 * p_ + 1;
+    row_.assign(static_cast<std::size_t>(n_) * w, 0.0);
     for (int j = 0; j < A.outerSize(); ++j)
         for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
             const int i = static_cast<int>(it.row());
-            if (i == j)
-                d_[i] += it.value();
-            else if (i > j) {
-                if (i - j > p_) throw std::logic_error("BandedSym: entry outside the band");
-                lo_[static_cast<std::size_t>(i) * p_ + (j - i + p_)] += it.value();
-            }
+            if (std::abs(i - j) > p_) throw std::logic_error("BandedSym: entry outside the band");
+            row_[static_cast<std::size_t>(i) * w + (j - i + p_)] += it.value();
         }
 }
 
-void BandedSym::multiply(const double* x, double* y) const {
-    const int n = n_, p = p_;
-    for (int i = 0; i < n; ++i) y[i] = d_[i] * x[i];
-    for (int i = 0; i < n; ++i) {
-        const double* a = &lo_[static_cast<std::size_t>(i) * p];
-        const int k0 = std::max(0, p - i);
+namespace {
+// y = A x on full band rows of width 2P+1; the interior rows have no bounds checks and two
+// accumulators, so that consecutive rows overlap in the pipeline.
+template <int P>
+void band_rows(int n, const double* __restrict rows, const double* __restrict x,
+               double* __restrict y) {
+    constexpr int w = 2 * P + 1;
+    auto edge = [&](int i) {
+        const double* a = rows + static_cast<std::size_t>(i) * w;
         double s = 0;
-        for (int k = k0; k < p; ++k) {
-            const int j = i - p + k;
-            s += a[k] * x[j];
-            y[j] += a[k] * x[i];
+        for (int k = std::max(0, P - i); k < std::min(w, n - i + P); ++k) s += a[k] * x[i - P + k];
+        y[i] = s;
+    };
+    for (int i = 0; i < std::min(P, n); ++i) edge(i);
+    for (int i = P; i < n - P; ++i) {
+        const double* a = rows + static_cast<std::size_t>(i) * w;
+        const double* xi = x + i - P;
+        double s0 = 0, s1 = 0;
+        for (int k = 0; k + 1 < w; k += 2) {
+            s0 += a[k] * xi[k];
+            s1 += a[k + 1] * xi[k + 1];
         }
-        y[i] += s;
+        if constexpr (w % 2 == 1) s0 += a[w - 1] * xi[w - 1];
+        y[i] = s0 + s1;
+    }
+    for (int i = std::max(P, n - P); i < n; ++i) edge(i);
+}
+} // namespace
+
+void BandedSym::multiply(const double* x, double* y) const {
+    const int n = n_, p = p_, w = 2 * p + 1;
+    switch (p) {
+    case 1:
+        return band_rows<1>(n, row_.data(), x, y);
+    case 2:
+        return band_rows<2>(n, row_.data(), x, y);
+    case 3:
+        return band_rows<3>(n, row_.data(), x, y);
+    case 4:
+        return band_rows<4>(n, row_.data(), x, y);
+    case 5:
+        return band_rows<5>(n, row_.data(), x, y);
+    case 6:
+        return band_rows<6>(n, row_.data(), x, y);
+    case 7:
+        return band_rows<7>(n, row_.data(), x, y);
+    case 8:
+        return band_rows<8>(n, row_.data(), x, y);
+    default:
+        break;
+    }
+    for (int i = 0; i < n; ++i) {
+        const double* a = &row_[static_cast<std::size_t>(i) * w];
+        const int k0 = std::max(0, p - i), k1 = std::min(w, n - i + p);
+        double s = 0;
+        for (int k = k0; k < k1; ++k) s += a[k] * x[i - p + k];
+        y[i] = s;
     }
 }
 
 void BandedSym::multiply2(const BandedSym& A, const double* x, const BandedSym& B, const double* z,
                           double* y) {
     if (A.n_ != B.n_ || A.p_ != B.p_) throw std::logic_error("BandedSym::multiply2: shapes differ");
-    const int n = A.n_, p = A.p_;
-    for (int i = 0; i < n; ++i) y[i] = A.d_[i] * x[i] + B.d_[i] * z[i];
-    for (int i = 0; i < n; ++i) {
-        const double* a = &A.lo_[static_cast<std::size_t>(i) * p];
-        const double* b = &B.lo_[static_cast<std::size_t>(i) * p];
-        const int k0 = std::max(0, p - i);
+    const int n = A.n_, p = A.p_, w = 2 * p + 1;
+    // Rows that touch the ends, with bounds; the interior rows without.
+    auto edge = [&](int i) {
+        const double* a = &A.row_[static_cast<std::size_t>(i) * w];
+        const double* b = &B.row_[static_cast<std::size_t>(i) * w];
+        const int k0 = std::max(0, p - i), k1 = std::min(w, n - i + p);
         double s = 0;
-        const double xi = x[i], zi = z[i];
-        for (int k = k0; k < p; ++k) {
-            const int j = i - p + k;
-            s += a[k] * x[j] + b[k] * z[j];
-            y[j] += a[k] * xi + b[k] * zi;
-        }
-        y[i] += s;
+        for (int k = k0; k < k1; ++k) s += a[k] * x[i - p + k] + b[k] * z[i - p + k];
+        y[i] = s;
+    };
+    for (int i = 0; i < std::min(p, n); ++i) edge(i);
+    for (int i = p; i < n - p; ++i) {
+        const double* a = &A.row_[static_cast<std::size_t>(i) * w];
+        const double* b = &B.row_[static_cast<std::size_t>(i) * w];
+        const double* xi = x + i - p;
+        const double* zi = z + i - p;
+        double s = 0;
+        for (int k = 0; k < w; ++k) s += a[k] * xi[k] + b[k] * zi[k];
+        y[i] = s;
     }
+    for (int i = std::max(p, n - p); i < n; ++i) edge(i);
 }
 
 } // namespace trackdyn::solver

@@ -39,6 +39,8 @@ public:
     }
 
 private:
+    template <int P> void solve_fixed(double* x) const;
+    void solve_any(double* x) const;
     int n_ = 0, p_ = 0;
     std::vector<double> L_;    // row i holds L(i, i-p .. i-1) at L_[i*p .. i*p+p-1] (zero-padded)
     std::vector<double> dinv_; // 1 / D
@@ -55,11 +57,13 @@ public:
     static void multiply2(const BandedSym& A, const double* x, const BandedSym& B, const double* z,
                           double* y);
     int size() const { return n_; }
+    int half_width() const { return p_; }
+    // Row i is rows()[i*(2p+1) .. i*(2p+1)+2p]: A(i, i-p .. i+p), zero-padded at the ends.
+    const double* rows() const { return row_.data(); }
 
 private:
     int n_ = 0, p_ = 0;
-    std::vector<double> lo_; // row i: A(i, i-p .. i-1)
-    std::vector<double> d_;
+    std::vector<double> row_; // row i: A(i, i-p .. i+p) at row_[i*(2p+1) ..] (zero-padded)
 };
 
 // Half-bandwidth of a sparse matrix (max |i - j| over its entries).

@@ -33,7 +33,12 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     track_.compute(A); // throws when A is not positive definite
     const int p = track_.bandwidth();
     Mb_ = BandedSym(sys.M, p);
-    Cb_ = BandedSym(sys.C, p);
+    {
+        const Eigen::SparseMatrix<double, Eigen::RowMajor> Cr = sys.C;
+        c_start_.assign(Cr.outerIndexPtr(), Cr.outerIndexPtr() + Cr.rows() + 1);
+        c_col_.assign(Cr.innerIndexPtr(), Cr.innerIndexPtr() + Cr.nonZeros());
+        c_val_.assign(Cr.valuePtr(), Cr.valuePtr() + Cr.nonZeros());
+    }
     if (al != 0) Kb_ = BandedSym(sys.K, p);
 
     const auto& v = model.vehicle();
@@ -49,7 +54,6 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     pm_.resize(n);
     pc_.resize(n);
     r_.resize(n);
-    x0_.resize(n);
     tmp_.resize(n);
     const int slots = 8 + 8 * W;
     columns_.resize(n, slots);
@@ -121,13 +125,28 @@ void Newmark::step() {
 
     // Track right-hand side without the contact forces at n+1:
     // r = M (c0 u + c2 v + c3 a) + C ((1+al)(c1 u - b1 v - b2 a) + al v) + al K u - al f_n.
-    double* pm = pm_.data();
-    double* pc = pc_.data();
-    for (int i = 0; i < n; ++i) {
-        pm[i] = c0 * u[i] + c2 * v[i] + c3 * a[i];
-        pc[i] = g1 * (c1 * u[i] - b1 * v[i] - b2 * a[i]) + al * v[i];
+    {
+        double* __restrict pm = pm_.data();
+        double* __restrict pc = pc_.data();
+        const double* __restrict uu = u;
+        const double* __restrict vv = v;
+        const double* __restrict aa = a;
+#pragma omp simd
+        for (int j = 0; j < n; ++j) {
+            pm[j] = c0 * uu[j] + c2 * vv[j] + c3 * aa[j];
+            pc[j] = g1 * (c1 * uu[j] - b1 * vv[j] - b2 * aa[j]) + al * vv[j];
+        }
     }
-    BandedSym::multiply2(Mb_, pm, Cb_, pc, r_.data());
+    Mb_.multiply(pm_.data(), r_.data());
+    {
+        double* __restrict r = r_.data();
+        const double* __restrict pc = pc_.data();
+        for (int i = 0; i < n; ++i) {
+            double s = 0;
+            for (int k = c_start_[i]; k < c_start_[i + 1]; ++k) s += c_val_[k] * pc[c_col_[k]];
+            r[i] += s;
+        }
+    }
     if (al != 0) {
         Kb_.multiply(u, tmp_.data());
         r_ += al * tmp_;
@@ -135,8 +154,9 @@ void Newmark::step() {
             for (int i = 0; i < 4; ++i)
                 r_[prev_shape_[w].dofs[i]] -= al * s_.F[w] * prev_shape_[w].n[i];
     }
-    x0_ = r_;
-    track_.solve_in_place(x0_.data());
+    track_.solve_in_place(
+        r_.data()); // r is now x0: the state at n+1 without the contact forces at n+1
+    Eigen::VectorXd& x0_ = r_;
 
     // The contact points at n+1 and the influence columns of their DOFs.
     std::vector<CoupledModel::Shape> sh(W);
@@ -232,25 +252,50 @@ void Newmark::step() {
     newton_total_ += it;
 
     // u1 = x0 + (1 + alpha) sum F_w z_w, then the Newmark update, in one pass.
+    terms_.clear();
     for (int w = 0; w < W; ++w)
         if (!m_->is_force(w))
-            for (int j = 0; j < 4; ++j) {
-                const double f = g1 * F[w] * sh[w].n[j];
-                const double* c = col[w][j];
-                for (int i = 0; i < n; ++i) x0_[i] += f * c[i];
-            }
-    const double* u1 = x0_.data();
+            for (int j = 0; j < 4; ++j) terms_.emplace_back(g1 * F[w] * sh[w].n[j], col[w][j]);
     const double dtg = o_.dt * o_.gamma, dtg1 = o_.dt * (1 - o_.gamma);
+    // Fold the influence columns into x0 (the one-wheel case unrolled), then the Newmark update.
+    {
+        double* __restrict x = x0_.data();
+        if (terms_.size() == 4) {
+            const double f0 = terms_[0].first, f1 = terms_[1].first, f2 = terms_[2].first,
+                         f3 = terms_[3].first;
+            const double* __restrict z0 = terms_[0].second;
+            const double* __restrict z1 = terms_[1].second;
+            const double* __restrict z2 = terms_[2].second;
+            const double* __restrict z3 = terms_[3].second;
+#pragma omp simd
+            for (int i = 0; i < n; ++i) x[i] += f0 * z0[i] + f1 * z1[i] + f2 * z2[i] + f3 * z3[i];
+        } else {
+            for (const auto& [f, zc] : terms_) {
+                const double* __restrict z = zc;
+#pragma omp simd
+                for (int i = 0; i < n; ++i) x[i] += f * z[i];
+            }
+        }
+    }
     double umax = 0;
     bool nonfinite = false;
-    for (int i = 0; i < n; ++i) {
-        const double a1 = c0 * (u1[i] - u[i]) - c2 * v[i] - c3 * a[i];
-        v[i] += dtg1 * a[i] + dtg * a1;
-        a[i] = a1;
-        u[i] = u1[i];
-        const double au = std::abs(u1[i]);
-        umax = au > umax ? au : umax;
-        nonfinite |= !(au <= 1e300); // true for NaN and Inf
+    {
+        const double* __restrict u1 = x0_.data();
+        double* __restrict uu = u;
+        double* __restrict vv = v;
+        double* __restrict aa = a;
+        double usum = 0; // NaN or Inf anywhere makes the sum non-finite
+#pragma omp simd reduction(max : umax) reduction(+ : usum)
+        for (int i = 0; i < n; ++i) {
+            const double a1 = c0 * (u1[i] - uu[i]) - c2 * vv[i] - c3 * aa[i];
+            vv[i] += dtg1 * aa[i] + dtg * a1;
+            aa[i] = a1;
+            uu[i] = u1[i];
+            const double au = std::abs(u1[i]);
+            umax = au > umax ? au : umax;
+            usum += au;
+        }
+        nonfinite = !std::isfinite(usum);
     }
     if (nv > 0) {
         Eigen::VectorXd y1 = y0;

@@ -59,12 +59,17 @@ private:
     NewmarkOptions o_;
     NewmarkCoefficients k_;
     BandedLDLT track_;
-    BandedSym Mb_, Cb_, Kb_;
+    BandedSym Mb_, Kb_;
+    // C by rows (compressed): it holds only the support dashpots unless the rail is damped, so a
+    // sparse product is cheaper than a band.
+    std::vector<int> c_start_, c_col_;
+    std::vector<double> c_val_;
     Eigen::MatrixXd vehicle_inv_; // A_v^-1
     Eigen::MatrixXd Y_;           // A_v^-1 (-E)
     State s_;
     std::vector<CoupledModel::Shape> prev_shape_; // for HHT's f_n and the window shift
-    Eigen::VectorXd pm_, pc_, r_, x0_, tmp_;
+    Eigen::VectorXd pm_, pc_, r_, tmp_;
+    std::vector<std::pair<double, const double*>> terms_; // u1 = x0 + sum coef * column
     // Column cache: dof -> slot; slots hold A^-1 e_dof.
     std::unordered_map<int, int> slot_of_;
     std::vector<int> dof_of_slot_;
