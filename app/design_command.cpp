@@ -3,6 +3,7 @@
 // probability factor), Eisenmann's and AREMA's dynamic factors beside it, checks against limits,
 // and a pad comparison. docs/design.md.
 #include "app/commands.hpp"
+#include "app/full_model.hpp"
 #include "app/output.hpp"
 #include "app/sdof_model.hpp"
 #include "app/static_analysis.hpp"
@@ -24,22 +25,22 @@ std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double 
     return buf;
 }
 
+std::string num_text(double v) {
+    return fmt("%.17g", v);
+}
+
 struct Dynamic {
     vehicle::SingleMass model;
     double zeta = 0, ratio = 0; // T1/Tn of the design dip at the design speed
     double sigma_nsm = 0;       // [N]
     std::string source;
+    bool full = false; // from a full-model run (design.dynamic_source = full-model)
+    FullRun run;       // that run's figures when `full`
 };
 
-// SEAM(full-model dynamics): the unsprung-mass dynamic increment. With design.dynamic_source =
-// full-model, this is where the peak wheel-load increment of the full FE run (`trackdyn run`,
-// the dynamics issue) over the same dip will replace the single-mass peak; the rest of the
-// design chain takes sigma_nsm from here and does not change.
+// The unsprung-mass dynamic increment from the single-mass model: the peak Q_dyn over the design
+// dip and 2 Tn after it.
 Dynamic unsprung_increment(const CaseValues& cv, const vehicle::SingleMass& m, double zeta) {
-    if (cv.text("design.dynamic_source") == "full-model")
-        throw CaseError(cv.where("design.dynamic_source") +
-                        "the full-model dynamic increment comes with the dynamics issue "
-                        "(`trackdyn run`), which is not available yet; use single-mass");
     Dynamic d;
     d.model = m;
     d.zeta = zeta;
@@ -49,6 +50,33 @@ Dynamic unsprung_increment(const CaseValues& cv, const vehicle::SingleMass& m, d
         solver::cosine_dip_response(m, zeta, cv.number("design.defect_depth"), d.ratio, 2.0, 2000);
     d.sigma_nsm = r.Q_max;
     d.source = "single-mass model";
+    return d;
+}
+
+// design.dynamic_source = full-model: the case of the full run over the design dip. The case's
+// vehicle runs at design.speed over a cosine dip of design.defect_depth and
+// design.defect_wavelength starting at the centre sleeper, recorded to at least 2 Tn after it.
+// An unsprung vehicle without its own mass or load takes sdof.m_nsm and the static wheel load Q.
+CaseValues design_run_case(const CaseValues& cv, double Q, const vehicle::SingleMass& m) {
+    CaseValues c = cv;
+    const std::string origin = cv.origin("design.dynamic_source");
+    if (cv.text("vehicle.model") == "unsprung") {
+        if (!cv.is_set("vehicle.unsprung_mass"))
+            c.set("vehicle.unsprung_mass", num_text(cv.number("sdof.m_nsm")), origin);
+        if (!cv.is_set("vehicle.wheel_load")) c.set("vehicle.wheel_load", num_text(Q), origin);
+    }
+    const double V = cv.number("design.speed");
+    return dip_case(c, V, cv.number("design.defect_wavelength"), cv.number("design.defect_depth"),
+                    2.0 * m.period() * V, origin);
+}
+
+// The same increment taken from the full run (the peak wheel-load increment, any wheel).
+Dynamic from_run(const Dynamic& single, const FullRun& run) {
+    Dynamic d = single;
+    d.full = true;
+    d.run = run;
+    d.sigma_nsm = run.increment;
+    d.source = "full-model run";
     return d;
 }
 
@@ -99,10 +127,6 @@ vehicle::SingleMass mass_for(const CaseValues& cv) {
     return m;
 }
 
-std::string num_text(double v) {
-    return fmt("%.17g", v);
-}
-
 Report analyse(const CaseValues& cv) {
     Report r;
     r.st = analyse_static(cv);
@@ -115,7 +139,16 @@ Report analyse(const CaseValues& cv) {
     vehicle::SingleMass m = s.model;
     if (cv.number_opt("sdof.h_track")) // given directly: used as is
         m.h_track = *cv.number_opt("sdof.h_track");
+    const bool full = cv.text("design.dynamic_source") == "full-model";
     r.dyn = unsprung_increment(cv, m, s.zeta);
+    // Full-model runs: the case itself, then one per pad (with the pad's dynamic stiffness), all
+    // computed together in parallel below.
+    std::vector<CaseValues> runs;
+    std::vector<std::string> labels;
+    if (full) {
+        runs.push_back(design_run_case(cv, r.Q, m));
+        labels.push_back("design.dynamic_source = full-model: the design run");
+    }
     r.sprung_factor = cv.number("design.sprung_factor");
     r.sigma_sm = r.sprung_factor * (r.Q + r.Q_alpha);
     r.t = cv.list("design.t");
@@ -125,9 +158,6 @@ Report analyse(const CaseValues& cv) {
     r.quality = cv.text("design.track_quality");
     r.phi_q = r.quality == "very-good" ? 0.1 : r.quality == "good" ? 0.2 : 0.3;
     r.stat = fe_figures(r.st);
-    r.Q_check = design_load(r.Q, r.Q_alpha, r.dyn.sigma_nsm, r.sigma_sm, r.t_check);
-    const double sc = r.Q_check / r.Q;
-    r.check = {r.stat.seat * sc, r.stat.pressure * sc, r.stat.deflection * sc, r.stat.stress * sc};
 
     const auto ks = cv.list("design.pads");
     const auto kd = cv.list("design.pads_dynamic");
@@ -141,7 +171,8 @@ Report analyse(const CaseValues& cv) {
         p.k_dynamic = kd.empty() ? ks[i] : kd[i];
         CaseValues cs = cv, cd = cv;
         cs.set("pad.stiffness", num_text(p.k_static), cv.origin("design.pads"));
-        cd.set("pad.stiffness", num_text(p.k_dynamic), cv.origin("design.pads_dynamic"));
+        cd.set("pad.stiffness", num_text(p.k_dynamic),
+               cv.origin(kd.empty() ? "design.pads" : "design.pads_dynamic"));
         const StaticReport sr = analyse_static(cs);
         p.stat = fe_figures(sr);
         p.share = sr.share;
@@ -150,11 +181,26 @@ Report analyse(const CaseValues& cv) {
         p.h_track = pm.h_track;
         p.m_track = pm.m_track;
         p.Tn = pm.period();
-        p.sigma_nsm = unsprung_increment(cv, pm, s.zeta).sigma_nsm;
+        if (full) {
+            runs.push_back(design_run_case(cd, r.Q, pm));
+            labels.push_back(fmt("pad %g kN/mm (dynamic)", p.k_dynamic / 1e6));
+        } else {
+            p.sigma_nsm = unsprung_increment(cv, pm, s.zeta).sigma_nsm;
+        }
+        r.pads.push_back(p);
+    }
+    if (full) {
+        const auto res = full_model_runs(runs, labels);
+        r.dyn = from_run(r.dyn, res[0]);
+        for (std::size_t i = 0; i < r.pads.size(); ++i) r.pads[i].sigma_nsm = res[i + 1].increment;
+    }
+    r.Q_check = design_load(r.Q, r.Q_alpha, r.dyn.sigma_nsm, r.sigma_sm, r.t_check);
+    const double sc = r.Q_check / r.Q;
+    r.check = {r.stat.seat * sc, r.stat.pressure * sc, r.stat.deflection * sc, r.stat.stress * sc};
+    for (auto& p : r.pads) {
         p.Q_design = design_load(r.Q, r.Q_alpha, p.sigma_nsm, r.sigma_sm, r.t_check);
         const double f = p.Q_design / r.Q;
         p.design = {p.stat.seat * f, p.stat.pressure * f, p.stat.deflection * f, p.stat.stress * f};
-        r.pads.push_back(p);
     }
     return r;
 }
@@ -202,6 +248,12 @@ void print(const Report& r, const CaseValues& cv, std::ostream& out) {
         << fmt("      dip a = %.2f mm, lambda = %.2f m at V = %.1f km/h: T1/Tn = %.3f\n",
                cv.number("design.defect_depth") * 1e3, cv.number("design.defect_wavelength"), Vk,
                r.dyn.ratio)
+        << (r.dyn.full
+                ? "      full run (`trackdyn run`, vehicle.model = " + cv.text("vehicle.model") +
+                      fmt("): %.0f DOF, %.0f steps, max F = %.3f kN over P0 = %.3f kN\n",
+                          r.dyn.run.dofs, double(r.dyn.run.steps), r.dyn.run.F_max / 1e3,
+                          r.dyn.run.P0 / 1e3)
+                : std::string())
         << fmt("      sigma_NSM = peak Q_dyn of the dip   = %9.3f kN\n", r.dyn.sigma_nsm / 1e3)
         << fmt("  sprung dynamic             sigma_SM = %9.3f kN   %.3f (Q + Q_alpha), a stated "
                "factor\n",
@@ -242,10 +294,10 @@ void print(const Report& r, const CaseValues& cv, std::ostream& out) {
             out << "           -     (no " << l.key << ")\n";
     }
     if (r.pads.empty()) return;
-    out << fmt("\npad comparison at t = %.1f (static from the FE track, dynamic from the "
-               "single-mass "
-               "model with the pad's dynamic stiffness):\n",
+    out << fmt("\npad comparison at t = %.1f (static from the FE track, dynamic from the ",
                r.t_check)
+        << (r.dyn.full ? "full-model run" : "single-mass model")
+        << " with the pad's dynamic stiffness):\n"
         << "  pad stat  pad dyn  h_TRACK  m_TRACK     Tn   sigma_NSM |  static: seat  ballast  "
            "defl. foot |  design: seat  ballast  defl.   foot\n"
         << "  [kN/mm]  [kN/mm]  [kN/mm]     [kg]    [s]       [kN] |         [kN]    [kPa]   "
@@ -281,6 +333,13 @@ nlohmann::json summary(const Report& r, const CaseValues& cv) {
     j["dynamic_source"] = r.dyn.source;
     j["T1_over_Tn"] = r.dyn.ratio;
     j["sigma_nsm_N"] = r.dyn.sigma_nsm;
+    if (r.dyn.full)
+        j["full_run"] = {{"dofs", r.dyn.run.dofs},
+                         {"steps", r.dyn.run.steps},
+                         {"contact_force_max_N", r.dyn.run.F_max},
+                         {"static_wheel_load_N", r.dyn.run.P0},
+                         {"contact_lost", r.dyn.run.contact_lost},
+                         {"warnings", r.dyn.run.warnings}};
     j["sigma_sm_N"] = r.sigma_sm;
     for (double t : r.t) {
         const double qt = design_load(r.Q, r.Q_alpha, r.dyn.sigma_nsm, r.sigma_sm, t);

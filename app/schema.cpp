@@ -12,6 +12,7 @@ std::vector<KeySpec> build_schema() {
     add_static_keys(keys);
     add_dynamics_keys(keys);
     add_sdof_keys(keys);
+    add_compare_keys(keys);
     add_receptance_keys(keys);
     return keys;
 }

@@ -45,6 +45,8 @@ void add_track_keys(std::vector<KeySpec>& keys);
 void add_static_keys(std::vector<KeySpec>& keys);
 void add_dynamics_keys(std::vector<KeySpec>& keys);
 void add_sdof_keys(std::vector<KeySpec>& keys); // [sdof] and [design]: app/schema_sdof.cpp
+// [compare]: `trackdyn sdof --compare`, app/schema_compare.cpp.
+void add_compare_keys(std::vector<KeySpec>& keys);
 // Loss factors (inserted into their sections) and the [receptance] section.
 void add_receptance_keys(std::vector<KeySpec>& keys);
 

@@ -2,6 +2,7 @@
 // V_crit, the section 9.3 worked example), undamped and damped. docs/sdof.md.
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/sdof_compare.hpp"
 #include "app/sdof_model.hpp"
 #include "solver/sdof.hpp"
 
@@ -314,8 +315,28 @@ void write(const Report& r, const CaseValues& cv, const std::string& dir) {
 }
 } // namespace
 
-int cmd_sdof(const Args& args, std::ostream& out, std::ostream&) {
-    const CaseArgs a = parse_case_args(args, "sdof", /*case_optional=*/true);
+int cmd_sdof(const Args& args, std::ostream& out, std::ostream& err) {
+    // `--compare` switches to the comparison with the full model (app/sdof_compare.cpp), which
+    // needs a full run case; the other options are the same.
+    Args rest;
+    bool compare = false;
+    for (const auto& x : args) {
+        if (x == "--compare")
+            compare = true;
+        else
+            rest.push_back(x);
+    }
+    CaseArgs a;
+    try {
+        a = parse_case_args(rest, compare ? "sdof --compare" : "sdof", /*case_optional=*/!compare);
+    } catch (const std::invalid_argument& e) {
+        const std::string m = e.what();
+        if (m.rfind("HELP:", 0) != 0) throw;
+        throw std::invalid_argument(
+            m + "  --compare             the single mass against the full model (`trackdyn run`) "
+                "over a sweep of T1/Tn; CASE is a run case (docs/sdof.md)\n");
+    }
+    if (compare) return sdof_compare(a, out, err);
     const CaseValues cv = a.case_file.empty()
                               ? CaseValues::parse("", "(command line)", a.sets, false)
                               : CaseValues::load(a.case_file, a.sets, false);

@@ -4,6 +4,8 @@
 #include "fem/closed_forms.hpp"
 #include "solver/statics.hpp"
 
+#include <cmath>
+
 namespace trackdyn::app {
 
 TrackDerived derive_track(const CaseValues& cv) {
@@ -27,6 +29,7 @@ TrackDerived derive_track(const CaseValues& cv) {
     const auto sys = fem::assemble_sparse(model);
     const Eigen::VectorXd& u = sol.u();
     d.m_rayleigh = u.dot(sys.M * u) / (u0 * u0);
+    d.c_rayleigh = u.dot(sys.C * u) / (u0 * u0);
     Eigen::VectorXd ur = Eigen::VectorXd::Zero(u.size());
     for (int n = 0; n < model.rail_nodes(); ++n) {
         ur[model.w_dof(n)] = u[model.w_dof(n)];
@@ -34,6 +37,10 @@ TrackDerived derive_track(const CaseValues& cv) {
     }
     d.m_rail_part = ur.dot(sys.M * ur) / (u0 * u0);
     return d;
+}
+
+double fe_damping_ratio(const TrackDerived& t, const vehicle::SingleMass& m) {
+    return t.c_rayleigh / (2 * std::sqrt(m.h_track * m.mass()));
 }
 
 bool needs_track(const CaseValues& cv) {

@@ -16,8 +16,17 @@ struct TrackDerived {
     double h_zimmermann = 0; // 2 sqrt2 (EJ rho^3 / l^3)^(1/4) [N/m]
     double m_rayleigh = 0;   // u^T M u / u0^2 of the FE static deflection [kg]
     double m_rail_part = 0;  // the rail's share of it (rail DOFs only) [kg]
+    // u^T C u / u0^2 of the same shape: the viscous damping the wheel feels when the track moves
+    // in its static shape (the dissipation counterpart of m_rayleigh) [N s/m]. Rail Rayleigh
+    // damping and the dashpots of the stacks (or of a continuous foundation) enter; loss factors
+    // (frequency domain only) do not.
+    double c_rayleigh = 0;
     int dofs = 0;
 };
+
+// The single mass's damping ratio from the FE track: c_rayleigh / (2 sqrt(h m)), m = m_nsm +
+// m_track (docs/sdof.md, "single mass against the full model").
+double fe_damping_ratio(const TrackDerived& t, const vehicle::SingleMass& m);
 
 // Needs the track keys (pad.stiffness, ...); throws CaseError when they are missing.
 TrackDerived derive_track(const CaseValues& cv);
