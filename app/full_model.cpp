@@ -48,6 +48,11 @@ FullRun peak_increment(const RunResult& r) {
             f.F_max = r.F_max[w];
         }
     }
+    // The series holds t, x, then F, z, a per wheel.
+    std::size_t col = 2;
+    for (std::size_t w = 0; w < r.F_max.size(); ++w)
+        if (r.F_max[w] - P[static_cast<Eigen::Index>(w)] == f.increment) col = 2 + 3 * w;
+    for (const auto& row : r.series) f.F.push_back(row[col]);
     f.dofs = r.dofs;
     f.steps = r.steps;
     f.contact_lost = !r.losses.empty();

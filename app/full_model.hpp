@@ -32,6 +32,7 @@ struct FullRun {
     long steps = 0;
     bool contact_lost = false;
     std::vector<std::string> warnings;
+    std::vector<double> F; // contact force of that wheel at each recorded step [N]
 };
 
 // The peak increment of a finished run (the definition above).

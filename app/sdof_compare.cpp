@@ -21,6 +21,14 @@ std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double 
 }
 // Free vibration kept after the dip, in natural periods of the single mass (as `trackdyn design`).
 constexpr double after_periods = 2.0;
+// max_k F[k] - F_smooth[k]: both runs share the set-up (the depth only differs), so their
+// records are step by step at the same times.
+double dip_part(const FullRun& dip, const FullRun& smooth) {
+    double m = -1e300;
+    const std::size_t n = std::min(dip.F.size(), smooth.F.size());
+    for (std::size_t k = 0; k < n; ++k) m = std::max(m, dip.F[k] - smooth.F[k]);
+    return m;
+}
 } // namespace
 
 std::optional<double> good_from(const std::vector<double>& ratios,
@@ -94,22 +102,34 @@ Comparison compare_models(const CaseValues& cv) {
             solver::cosine_dip_response(c.model, c.zeta, c.depth, n, after_periods, 2000).Q_max;
         const CaseValues d = dip_case(cv, row.speed, row.wavelength, c.depth,
                                       after_periods * Tn * row.speed, origin);
-        cases.push_back(undamped_case(d));
-        cases.push_back(d);
+        CaseValues d0 = d;
+        d0.set("defect.depth", "0", "the smooth-track reference run");
+        for (const CaseValues& x : {undamped_case(d), undamped_case(d0), d, d0}) {
+            cases.push_back(x);
+            cases.back().set("output.every", "1", "the comparison's time series");
+        }
         const std::string l = "compare.ratios: T1/Tn = " + fmt("%g", n) + " (V = " +
                               fmt("%.2f m/s, lambda = %.3f m", row.speed, row.wavelength) + ")";
-        labels.push_back(l + ", undamped run");
-        labels.push_back(l + ", damped run");
+        for (const char* w :
+             {", undamped run", ", undamped smooth run", ", damped run", ", damped smooth run"})
+            labels.push_back(l + w);
         c.rows.push_back(row);
     }
     const auto runs = full_model_runs(cases, labels);
-    std::vector<double> ru, rd;
+    std::vector<double> ru, rd, rdu, rdd;
     for (std::size_t i = 0; i < c.rows.size(); ++i) {
-        c.rows[i].fm_undamped = runs[2 * i];
-        c.rows[i].fm_damped = runs[2 * i + 1];
-        ru.push_back(c.rows[i].ratio_undamped());
-        rd.push_back(c.rows[i].ratio_damped());
+        auto& row = c.rows[i];
+        row.fm_undamped = runs[4 * i];
+        row.fm_damped = runs[4 * i + 2];
+        row.dip_undamped = dip_part(runs[4 * i], runs[4 * i + 1]);
+        row.dip_damped = dip_part(runs[4 * i + 2], runs[4 * i + 3]);
+        ru.push_back(row.ratio_undamped());
+        rd.push_back(row.ratio_damped());
+        rdu.push_back(row.ratio_dip_undamped());
+        rdd.push_back(row.ratio_dip_damped());
     }
+    c.good_from_dip_undamped = good_from(ratios, rdu, c.tolerance);
+    c.good_from_dip_damped = good_from(ratios, rdd, c.tolerance);
     c.P0 = c.rows.empty() ? 0 : c.rows.front().fm_damped.P0;
     c.good_from_undamped = good_from(ratios, ru, c.tolerance);
     c.good_from_damped = good_from(ratios, rd, c.tolerance);
@@ -118,13 +138,21 @@ Comparison compare_models(const CaseValues& cv) {
 
 namespace {
 
-std::string verdict(const std::optional<double>& from, double tol, const char* what) {
-    const std::string pct = fmt("%.0f %%", 100 * tol);
-    if (!from)
-        return std::string("  ") + what + ": the single mass is not within " + pct +
-               " of the full model at any swept T1/Tn (not even the largest)\n";
-    return std::string("  ") + what + ": single mass within " + pct + " of the full model for " +
-           fmt("T1/Tn >= %g", *from) + " (of the swept ratios)\n";
+std::string verdict(const Comparison& c, const std::optional<double>& from,
+                    double (CompareRow::*ratio)() const, const char* what) {
+    const std::string pct = fmt("%.0f %%", 100 * c.tolerance);
+    std::string within;
+    for (const auto& r : c.rows)
+        if (std::abs((r.*ratio)() - 1) <= c.tolerance)
+            within += (within.empty() ? "" : ", ") + fmt("%g", r.ratio);
+    std::string s = std::string("  ") + what + ": ";
+    if (from)
+        s += "single mass within " + pct + " of the full model for T1/Tn >= " + fmt("%g", *from) +
+             " (of the swept ratios)";
+    else
+        s += "no swept T1/Tn from which on the single mass stays within " + pct +
+             " (the largest already differs)";
+    return s + "; within " + pct + " at: " + (within.empty() ? "none" : within) + "\n";
 }
 
 void print(const Comparison& c, const CaseValues& cv, std::ostream& out) {
@@ -147,20 +175,29 @@ void print(const Comparison& c, const CaseValues& cv, std::ostream& out) {
         << fmt("; static wheel load P0 = %.2f kN\n", c.P0 / 1e3)
         << "peak dynamic increment max(F) - P0 over the dip and 2 Tn after it [kN]; ratio = "
            "single / full\n\n"
-        << "   T1/Tn   V [km/h]  lambda [m] |   undamped: single     full  ratio |     damped: "
-           "single     full  ratio\n";
+        << "                                |       undamped [kN]        single / full |        "
+           "damped [kN]         single / full\n"
+        << "   T1/Tn   V [km/h]  lambda [m] |  single    full  dip only   total    dip |  single "
+           "   full  dip only   total    dip\n";
     for (const auto& r : c.rows) {
         out << fmt("  %6.3f  %9.1f  %10.3f |", r.ratio, r.speed * 3.6, r.wavelength)
-            << fmt("  %17.3f %8.3f %6.3f |", r.sm_undamped / 1e3, r.fm_undamped.increment / 1e3,
-                   r.ratio_undamped())
-            << fmt("  %17.3f %8.3f %6.3f", r.sm_damped / 1e3, r.fm_damped.increment / 1e3,
-                   r.ratio_damped())
+            << fmt(" %7.3f %7.3f  %8.3f", r.sm_undamped / 1e3, r.fm_undamped.increment / 1e3,
+                   r.dip_undamped / 1e3)
+            << fmt("  %6.3f %6.3f |", r.ratio_undamped(), r.ratio_dip_undamped())
+            << fmt(" %7.3f %7.3f  %8.3f", r.sm_damped / 1e3, r.fm_damped.increment / 1e3,
+                   r.dip_damped / 1e3)
+            << fmt("  %6.3f %6.3f", r.ratio_damped(), r.ratio_dip_damped())
             << (r.fm_undamped.contact_lost || r.fm_damped.contact_lost ? "  contact lost" : "")
             << "\n";
     }
-    out << "\nwhen the paper's quick method is good enough:\n"
-        << verdict(c.good_from_undamped, c.tolerance, "undamped")
-        << verdict(c.good_from_damped, c.tolerance, "damped");
+    out << "full: the run's peak max(F) - P0; dip only: max(F - F_smooth), F_smooth the same run "
+           "with depth 0\n(it removes sleeper passing and the start from static equilibrium)\n"
+        << "\nwhen the paper's quick method is good enough (single mass against the full model):\n"
+        << verdict(c, c.good_from_damped, &CompareRow::ratio_damped, "damped, total peak")
+        << verdict(c, c.good_from_dip_damped, &CompareRow::ratio_dip_damped, "damped, dip only")
+        << verdict(c, c.good_from_undamped, &CompareRow::ratio_undamped, "undamped, total peak")
+        << verdict(c, c.good_from_dip_undamped, &CompareRow::ratio_dip_undamped,
+                   "undamped, dip only");
     std::vector<std::string> seen;
     for (const auto& r : c.rows)
         for (const auto* f : {&r.fm_undamped, &r.fm_damped})
@@ -192,6 +229,8 @@ nlohmann::json summary(const Comparison& c, const CaseValues& cv) {
     };
     j["good_from_ratio_undamped"] = opt(c.good_from_undamped);
     j["good_from_ratio_damped"] = opt(c.good_from_damped);
+    j["good_from_ratio_dip_undamped"] = opt(c.good_from_dip_undamped);
+    j["good_from_ratio_dip_damped"] = opt(c.good_from_dip_damped);
     j["rows"] = nlohmann::json::array();
     for (const auto& r : c.rows)
         j["rows"].push_back(
@@ -212,11 +251,13 @@ void write(const Comparison& c, const CaseValues& cv, const std::string& dir) {
     std::ostringstream csv, used;
     csv << std::setprecision(10)
         << "ratio_T1_Tn,speed_m_per_s,wavelength_m,single_undamped_N,full_undamped_N,"
-           "ratio_undamped,single_damped_N,full_damped_N,ratio_damped\n";
+           "ratio_undamped,single_damped_N,full_damped_N,ratio_damped,full_dip_undamped_N,"
+           "ratio_dip_undamped,full_dip_damped_N,ratio_dip_damped\n";
     for (const auto& r : c.rows)
         csv << r.ratio << "," << r.speed << "," << r.wavelength << "," << r.sm_undamped << ","
             << r.fm_undamped.increment << "," << r.ratio_undamped() << "," << r.sm_damped << ","
-            << r.fm_damped.increment << "," << r.ratio_damped() << "\n";
+            << r.fm_damped.increment << "," << r.ratio_damped() << "," << r.dip_undamped << ","
+            << r.ratio_dip_undamped() << "," << r.dip_damped << "," << r.ratio_dip_damped() << "\n";
     cv.write_used(used);
     const nlohmann::json j = summary(c, cv);
     ensure_dir(dir);
@@ -228,16 +269,19 @@ void write(const Comparison& c, const CaseValues& cv, const std::string& dir) {
        << "set xlabel 'T1/Tn (time on the dip / natural period of the single mass)'\n"
        << "set ylabel 'peak dynamic increment max(F) - P0 [kN]'\n"
        << "set y2label 'single / full'\nset ytics nomirror\nset y2tics\n"
-       << "set y2range [0:*]\n"
+       << "set y2range [0:1.6]\nset key font ',9'\nset size ratio 0.6\n"
        << "set title 'Single mass against the full model, a = " << fmt("%.2g", c.depth * 1e3)
        << " mm'\n"
        << "plot '" << dir << "/compare.csv' every ::1 using 1:($4/1e3) with linespoints lw 2 "
        << "dt 2 lc 1 title 'single, undamped', '' every ::1 using 1:($5/1e3) with linespoints "
-       << "lw 2 lc 1 title 'full, undamped', '' every ::1 using 1:($7/1e3) with linespoints lw 2 "
-       << "dt 2 lc 2 title 'single, damped', '' every ::1 using 1:($8/1e3) with linespoints lw 2 "
-       << "lc 2 title 'full, damped', '' every ::1 using 1:6 axes x1y2 with points pt 6 ps 1.5 "
-       << "lc 3 title 'ratio undamped', '' every ::1 using 1:9 axes x1y2 with points pt 7 lc 3 "
-       << "title 'ratio damped', 1 axes x1y2 with lines dt 3 lc 0 notitle\n";
+       << "lw 2 lc 1 title 'full, undamped', '' every ::1 using 1:($10/1e3) with linespoints lw 1 "
+       << "dt 3 lc 1 title 'full dip only, undamped', '' every ::1 using 1:($7/1e3) with "
+       << "linespoints lw 2 dt 2 lc 2 title 'single, damped', '' every ::1 using 1:($8/1e3) with "
+       << "linespoints lw 2 lc 2 title 'full, damped', '' every ::1 using 1:($12/1e3) with "
+       << "linespoints lw 1 dt 3 lc 2 title 'full dip only, damped', '' every ::1 using 1:9 axes "
+       << "x1y2 with points pt 7 ps 1.5 lc 3 title 'single / full, damped', '' every ::1 using "
+       << "1:13 axes x1y2 with points pt 6 ps 1.5 lc 3 title 'single / dip only, damped', 1 axes "
+       << "x1y2 with lines dt 3 lc 0 notitle\n";
     plot_png(dir + "/compare.png", gp.str());
 }
 

@@ -18,9 +18,14 @@ struct CompareRow {
     double wavelength = 0; // lambda [m]
     // Peak dynamic wheel-load increment (largest F - P0, over the dip and 2 Tn after it) [N].
     double sm_undamped = 0, sm_damped = 0; // single mass
-    FullRun fm_undamped, fm_damped;        // full FE model (run_dynamic)
+    FullRun fm_undamped, fm_damped;        // full FE model (run_dynamic): total peak
+    // The dip's own part: max over time of F(t) - F_smooth(t), F_smooth the same run with a dip
+    // of depth 0 (removes sleeper passing and the start from static equilibrium) [N].
+    double dip_undamped = 0, dip_damped = 0;
     double ratio_undamped() const { return sm_undamped / fm_undamped.increment; }
     double ratio_damped() const { return sm_damped / fm_damped.increment; }
+    double ratio_dip_undamped() const { return sm_undamped / dip_undamped; }
+    double ratio_dip_damped() const { return sm_damped / dip_damped; }
 };
 
 struct Comparison {
@@ -33,11 +38,13 @@ struct Comparison {
     std::vector<CompareRow> rows; // in the order of compare.ratios
     // The smallest swept T1/Tn from which on (all larger swept ratios included) the single mass
     // is within `tolerance` of the full model; nullopt when it is not even at the largest.
-    std::optional<double> good_from_undamped, good_from_damped;
+    std::optional<double> good_from_undamped, good_from_damped;         // against the total
+    std::optional<double> good_from_dip_undamped, good_from_dip_damped; // against the dip's part
 };
 
 // Needs vehicle.model = unsprung and the track keys; throws CaseError naming the key otherwise.
-// Runs 2 full-model cases per ratio (in parallel with OpenMP).
+// Runs 4 full-model cases per ratio (undamped and damped, with the dip and with depth 0) (in
+// parallel with OpenMP).
 Comparison compare_models(const CaseValues& cv);
 
 // The smallest ratio from which on |r - 1| <= tol holds for every larger swept ratio.
