@@ -78,7 +78,8 @@ void add_sdof_keys(std::vector<KeySpec>& keys) {
 
     keys.push_back(choice("design.dynamic_source", {"single-mass", "full-model"}, "single-mass",
                           "where the unsprung-mass dynamic increment comes from: the paper's "
-                          "single-mass model, or (with the dynamics issue) the full FE run"));
+                          "single-mass model, or a full FE run (`trackdyn run`) of the case's "
+                          "vehicle over the design dip (one run per pad)"));
     keys.push_back(num("design.speed", dim::speed, "m/s", "200km/h", 0, true,
                        "line speed for the dynamic increment and the dynamic factors"));
     keys.push_back(num("design.defect_depth", dim::length, "m", "1mm", 0, true,

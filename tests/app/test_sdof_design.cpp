@@ -131,8 +131,4 @@ TEST_CASE("design: bad input names the key and writes nothing", "[app][design]")
     CHECK(r.out.find("design.pads_dynamic") != std::string::npos);
     CHECK(r.out.find("one per pad") != std::string::npos);
     CHECK_FALSE(fs::exists(d));
-    const Run f =
-        run("design " + src("cases/design_pads.ini") + " --set design.dynamic_source=full-model");
-    CHECK(f.code == 1);
-    CHECK(f.out.find("dynamics issue") != std::string::npos);
 }
