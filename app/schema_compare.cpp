@@ -10,7 +10,7 @@ void add_compare_keys(std::vector<KeySpec>& keys) {
         k.key = "compare.ratios";
         k.kind = Kind::List;
         k.dim = dim::none;
-        k.unit = "-";
+        k.unit.assign(1, '-'); // GCC 12 -Wrestrict false positive on = "-"
         k.def = "4, 3, 2.5, 2, 1.5, 1.25, 1, 0.8";
         k.lo = 0;
         k.lo_open = true;
@@ -33,7 +33,7 @@ void add_compare_keys(std::vector<KeySpec>& keys) {
         k.key = "compare.tolerance";
         k.kind = Kind::Number;
         k.dim = dim::none;
-        k.unit = "-";
+        k.unit.assign(1, '-'); // GCC 12 -Wrestrict false positive on = "-"
         k.def = "0.1";
         k.lo = 0;
         k.lo_open = true;
