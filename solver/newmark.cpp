@@ -26,19 +26,13 @@ bool same_stack(const fem::SupportStack& a, const fem::SupportStack& b) {
 } // namespace
 
 Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
-    : m_(&model), o_(opt), k_(opt.dt, opt.gamma, opt.beta, opt.alpha) {
+    : m_(&model), o_(opt), k_(opt.dt, opt.gamma, opt.beta, opt.alpha),
+      Mop_(model.track(), fem::Matrix::M), Cop_(model.track(), fem::Matrix::C) {
     const double al = o_.alpha;
     const auto& sys = model.system();
     const Eigen::SparseMatrix<double> A = k_.c0 * sys.M + (1 + al) * (k_.c1 * sys.C + sys.K);
     track_.compute(A); // throws when A is not positive definite
     const int p = track_.bandwidth();
-    Mb_ = BandedSym(sys.M, p);
-    {
-        const Eigen::SparseMatrix<double, Eigen::RowMajor> Cr = sys.C;
-        c_start_.assign(Cr.outerIndexPtr(), Cr.outerIndexPtr() + Cr.rows() + 1);
-        c_col_.assign(Cr.innerIndexPtr(), Cr.innerIndexPtr() + Cr.nonZeros());
-        c_val_.assign(Cr.valuePtr(), Cr.valuePtr() + Cr.nonZeros());
-    }
     if (al != 0) Kb_ = BandedSym(sys.K, p);
 
     const auto& v = model.vehicle();
@@ -59,6 +53,8 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     columns_.resize(n, slots);
     dof_of_slot_.assign(slots, -1);
     last_use_.assign(slots, -1);
+    lo_.assign(slots, 0);
+    hi_.assign(slots, 0);
 
     if (o_.window_shift_at > 0) {
         const auto& spec = model.track().spec();
@@ -72,7 +68,7 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     }
 }
 
-const double* Newmark::column(int dof) {
+int Newmark::column(int dof) {
     auto it = slot_of_.find(dof);
     int slot;
     if (it != slot_of_.end()) {
@@ -88,9 +84,18 @@ const double* Newmark::column(int dof) {
         c[dof] = 1;
         track_.solve_in_place(c.data());
         ++column_solves_;
+        // The influence of a unit load decays exponentially along the rail (the effective matrix
+        // is dominated by c0 M); entries below 1e-17 of the peak cannot change a sum at double
+        // precision, so the column is used on [lo, hi) only.
+        const double cut = 1e-17 * c.cwiseAbs().maxCoeff();
+        int lo = 0, hi = static_cast<int>(c.size());
+        while (lo < dof && std::abs(c[lo]) <= cut) ++lo;
+        while (hi > dof + 1 && std::abs(c[hi - 1]) <= cut) --hi;
+        lo_[slot] = lo;
+        hi_[slot] = hi;
     }
     last_use_[slot] = step_ + 1;
-    return columns_.col(slot).data();
+    return slot;
 }
 
 void Newmark::start(const State& s) {
@@ -137,16 +142,9 @@ void Newmark::step() {
             pc[j] = g1 * (c1 * uu[j] - b1 * vv[j] - b2 * aa[j]) + al * vv[j];
         }
     }
-    Mb_.multiply(pm_.data(), r_.data());
-    {
-        double* __restrict r = r_.data();
-        const double* __restrict pc = pc_.data();
-        for (int i = 0; i < n; ++i) {
-            double s = 0;
-            for (int k = c_start_[i]; k < c_start_[i + 1]; ++k) s += c_val_[k] * pc[c_col_[k]];
-            r[i] += s;
-        }
-    }
+    r_.setZero();
+    Mop_.apply_add(pm_.data(), r_.data());
+    Cop_.apply_add(pc_.data(), r_.data());
     if (al != 0) {
         Kb_.multiply(u, tmp_.data());
         r_ += al * tmp_;
@@ -161,10 +159,19 @@ void Newmark::step() {
     // The contact points at n+1 and the influence columns of their DOFs.
     std::vector<CoupledModel::Shape> sh(W);
     std::vector<std::array<const double*, 4>> col(W);
+    std::vector<std::array<int, 4>> slot(W);
     for (int w = 0; w < W; ++w) {
         sh[w] = m_->shape(w, t1, origin_);
-        for (int i = 0; i < 4; ++i) col[w][i] = column(sh[w].dofs[i]);
+        for (int i = 0; i < 4; ++i) slot[w][i] = column(sh[w].dofs[i]);
     }
+    for (int w = 0; w < W; ++w)
+        for (int i = 0; i < 4; ++i) col[w][i] = columns_.col(slot[w][i]).data();
+    auto fold = [&](double f, int sl, double* x) { // x += f * column, on its significant range
+        const double* __restrict z = columns_.col(sl).data();
+        double* __restrict y = x;
+#pragma omp simd
+        for (int i = lo_[sl]; i < hi_[sl]; ++i) y[i] += f * z[i];
+    };
     // N_w^T z_k = sum_j n_kj (A^-1 e_(d_kj)) . N_w
     auto compliance = [&](int w, int k) {
         double c = 0;
@@ -179,11 +186,7 @@ void Newmark::step() {
     // Moving forces are part of x0.
     for (int w = 0; w < W; ++w)
         if (m_->is_force(w))
-            for (int j = 0; j < 4; ++j) {
-                const double f = g1 * F[w] * sh[w].n[j];
-                const double* c = col[w][j];
-                for (int i = 0; i < n; ++i) x0_[i] += f * c[i];
-            }
+            for (int j = 0; j < 4; ++j) fold(g1 * F[w] * sh[w].n[j], slot[w][j], x0_.data());
 
     // Vehicle right-hand side without the contact forces at n+1.
     Eigen::VectorXd y0;
@@ -252,31 +255,10 @@ void Newmark::step() {
     newton_total_ += it;
 
     // u1 = x0 + (1 + alpha) sum F_w z_w, then the Newmark update, in one pass.
-    terms_.clear();
+    const double dtg = o_.dt * o_.gamma, dtg1 = o_.dt * (1 - o_.gamma);
     for (int w = 0; w < W; ++w)
         if (!m_->is_force(w))
-            for (int j = 0; j < 4; ++j) terms_.emplace_back(g1 * F[w] * sh[w].n[j], col[w][j]);
-    const double dtg = o_.dt * o_.gamma, dtg1 = o_.dt * (1 - o_.gamma);
-    // Fold the influence columns into x0 (the one-wheel case unrolled), then the Newmark update.
-    {
-        double* __restrict x = x0_.data();
-        if (terms_.size() == 4) {
-            const double f0 = terms_[0].first, f1 = terms_[1].first, f2 = terms_[2].first,
-                         f3 = terms_[3].first;
-            const double* __restrict z0 = terms_[0].second;
-            const double* __restrict z1 = terms_[1].second;
-            const double* __restrict z2 = terms_[2].second;
-            const double* __restrict z3 = terms_[3].second;
-#pragma omp simd
-            for (int i = 0; i < n; ++i) x[i] += f0 * z0[i] + f1 * z1[i] + f2 * z2[i] + f3 * z3[i];
-        } else {
-            for (const auto& [f, zc] : terms_) {
-                const double* __restrict z = zc;
-#pragma omp simd
-                for (int i = 0; i < n; ++i) x[i] += f * z[i];
-            }
-        }
-    }
+            for (int j = 0; j < 4; ++j) fold(g1 * F[w] * sh[w].n[j], slot[w][j], x0_.data());
     double umax = 0;
     bool nonfinite = false;
     {

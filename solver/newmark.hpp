@@ -11,6 +11,7 @@
 // No re-assembly, no refactorisation. Optionally a moving window: the model is a fixed stretch of
 // homogeneous track that shifts by one sleeper bay (the state vectors move by one bay's DOFs)
 // whenever the front wheel passes `window_shift_at`, so cost and memory do not grow with the route.
+#include "fem/block_operator.hpp"
 #include "solver/banded.hpp"
 #include "solver/coupled.hpp"
 #include "solver/integrator.hpp"
@@ -53,27 +54,25 @@ public:
     const BandedLDLT& factor() const { return track_; }
 
 private:
-    const double* column(int dof); // A^-1 e_dof, cached
+    int column(int dof); // slot of A^-1 e_dof in the cache (computed on first use)
     void shift_window();
     const CoupledModel* m_;
     NewmarkOptions o_;
     NewmarkCoefficients k_;
     BandedLDLT track_;
-    BandedSym Mb_, Kb_;
-    // C by rows (compressed): it holds only the support dashpots unless the rail is damped, so a
-    // sparse product is cheaper than a band.
-    std::vector<int> c_start_, c_col_;
-    std::vector<double> c_val_;
+    // The right-hand side's M and C products, matrix-free (fem/block_operator.hpp); K only for HHT.
+    fem::BlockOperator Mop_, Cop_;
+    BandedSym Kb_;
     Eigen::MatrixXd vehicle_inv_; // A_v^-1
     Eigen::MatrixXd Y_;           // A_v^-1 (-E)
     State s_;
     std::vector<CoupledModel::Shape> prev_shape_; // for HHT's f_n and the window shift
     Eigen::VectorXd pm_, pc_, r_, tmp_;
-    std::vector<std::pair<double, const double*>> terms_; // u1 = x0 + sum coef * column
     // Column cache: dof -> slot; slots hold A^-1 e_dof.
     std::unordered_map<int, int> slot_of_;
     std::vector<int> dof_of_slot_;
     std::vector<long> last_use_;
+    std::vector<int> lo_, hi_; // a column's entries outside [lo, hi) are below round-off
     Eigen::MatrixXd columns_;
     int bay_dofs_ = 0;
     double origin_ = 0;

@@ -1,0 +1,40 @@
+#pragma once
+// A matrix-free operator built from the same element blocks that assemble() hands out:
+// y = sum_blocks P_b^T B_b P_b x, with identical blocks stored once. The rail's element matrices
+// are the same for every element, so the operator streams only the vectors, not a matrix: the
+// Newmark right-hand side (M x + C z) costs a fraction of a banded product (bench/RESULTS.md).
+#include "fem/track.hpp"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace trackdyn::fem {
+
+class BlockOperator {
+public:
+    // Collects the blocks of the matrices `which` (e.g. {Matrix::M} or {Matrix::C}).
+    BlockOperator(const TrackModel& model, Matrix which);
+    // y += A x
+    void apply_add(const double* x, double* y) const;
+    int blocks() const { return static_cast<int>(e4_.size() + e2_.size() + e1_.size()); }
+
+private:
+    struct E4 {
+        int d[4];
+        int m; // index into m4_
+    };
+    struct E2 {
+        int d[2];
+        double k; // the 2x2 block is k [[1, -1], [-1, 1]] (a Kelvin link)
+    };
+    struct E1 {
+        int d;
+        double k;
+    };
+    std::vector<Eigen::Matrix4d> m4_;
+    std::vector<E4> e4_;
+    std::vector<E2> e2_;
+    std::vector<E1> e1_;
+};
+
+} // namespace trackdyn::fem
