@@ -11,3 +11,14 @@ target_compile_definitions(trackdyn_app PUBLIC TRACKDYN_VERSION="${PROJECT_VERSI
 add_executable(trackdyn main.cpp)
 target_link_libraries(trackdyn PRIVATE trackdyn::app trackdyn_warnings)
 set_target_properties(trackdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# MPI across sweep cases (`mpirun -np N trackdyn sweep ...`), when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(TRACKDYN_WITH_MPI "Build trackdyn sweep with MPI (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(TRACKDYN_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "TRACKDYN_WITH_MPI is on but MPI was not found (install libopenmpi-dev)")
+  endif()
+  target_link_libraries(trackdyn_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(trackdyn_app PUBLIC TRACKDYN_WITH_MPI=1)
+endif()

@@ -16,6 +16,8 @@ const std::vector<Command> g_commands = {
     {"static", "static response of the track under wheel loads, FE beside Zimmermann", cmd_static},
     {"run", "a vehicle running over the track: dynamic contact, sleeper and ballast loads",
      cmd_run},
+    {"sweep", "a case over a factorial of varied keys or seeds: table, charts, statistics",
+     cmd_sweep},
     {"geometry", "track geometry: synth, psd, filter, chord, invert, transfer (docs/geometry.md)",
      cmd_geometry},
     {"sdof", "the paper's single-mass model: Table 1, Figs. 8/9, V_crit, worked example", cmd_sdof},

@@ -37,6 +37,7 @@ int cmd_design(const Args& args, std::ostream& out, std::ostream& err); // app/d
 int cmd_receptance(const Args& args, std::ostream& out, std::ostream& err);
 int cmd_keys(const Args& args, std::ostream& out, std::ostream& err);
 int cmd_run(const Args& args, std::ostream& out, std::ostream& err);
+int cmd_sweep(const Args& args, std::ostream& out, std::ostream& err); // app/sweep_command.cpp
 int cmd_geometry(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace trackdyn::app

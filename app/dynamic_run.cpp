@@ -4,6 +4,7 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "fem/closed_forms.hpp"
+#include "geometry/synthesis.hpp"
 #include "solver/ida.hpp"
 #include "solver/newmark.hpp"
 #include "solver/statics.hpp"
@@ -145,6 +146,33 @@ RunSetup setup_run(const CaseValues& cv) {
                                       cv.number("defect.amplitude")});
     if (type == "joint")
         s.irr.joints.push_back({xc + pos, cv.number("defect.angle"), cv.number("defect.ramp")});
+
+    // A random profile over the whole track (x = 0 at its first node), synthesised once per run
+    // from the seed alone: the same seed gives the same bits whatever the thread or rank.
+    if (cv.text("irregularity.spectrum") != "none") {
+        geometry::SynthesisOptions o;
+        o.step = cv.number("irregularity.step");
+        o.lambda_min = cv.number("irregularity.band_min");
+        o.lambda_max = cv.number("irregularity.band_max");
+        o.seed = static_cast<std::uint64_t>(*cv.integer_opt("irregularity.seed"));
+        // Two steps beyond the track end so that profile_at never leaves the samples; at least
+        // one longest wavelength so that the band fits in one period.
+        o.length = std::max(std::ceil(L / o.step + 2) * o.step, o.lambda_max);
+        geometry::Synthesis syn;
+        try {
+            syn = geometry::synthesise(geometry::spectrum_by_name(cv.text("irregularity.spectrum")),
+                                       o);
+        } catch (const std::invalid_argument& e) {
+            throw CaseError(cv.where("irregularity.band_min") + e.what());
+        }
+        auto prof = std::make_shared<const geometry::Profile>(std::move(syn.profile));
+        s.irr.profiles.push_back([prof](double x) { return geometry::profile_at(*prof, x); });
+        const double le_irr = t.spacing / t.elements_per_bay;
+        if (le_irr > o.lambda_min / 8)
+            s.warnings.push_back("element length " + std::to_string(le_irr) +
+                                 " m is more than 1/8 of irregularity.band_min " +
+                                 std::to_string(o.lambda_min) + " m; raise track.elements_per_bay");
+    }
 
     // Critical speed of the track (beam on Winkler with the rail and sleeper masses smeared).
     // A continuous foundation has its own modulus and no sleeper mass.

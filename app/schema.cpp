@@ -13,6 +13,7 @@ std::vector<KeySpec> build_schema() {
     add_dynamics_keys(keys);
     add_sdof_keys(keys);
     add_receptance_keys(keys);
+    add_irregularity_keys(keys);
     return keys;
 }
 

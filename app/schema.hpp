@@ -47,5 +47,7 @@ void add_dynamics_keys(std::vector<KeySpec>& keys);
 void add_sdof_keys(std::vector<KeySpec>& keys); // [sdof] and [design]: app/schema_sdof.cpp
 // Loss factors (inserted into their sections) and the [receptance] section.
 void add_receptance_keys(std::vector<KeySpec>& keys);
+// [irregularity]: a seeded random profile from a PSD (app/schema_irregularity.cpp).
+void add_irregularity_keys(std::vector<KeySpec>& keys);
 
 } // namespace trackdyn::app

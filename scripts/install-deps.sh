@@ -13,6 +13,7 @@ packages=(
   catch2                 # tests (2.13)
   libbenchmark-dev       # bench/ (Google Benchmark)
   gnuplot-nox            # plots (PNG/SVG)
+  libopenmpi-dev openmpi-bin    # MPI for trackdyn sweep across ranks (optional at build time)
 )
 
 missing=()

@@ -1,0 +1,712 @@
+// `trackdyn sweep CASE.ini --vary KEY=VALUES [--vary ...]`: the full factorial of the varied keys,
+// each case a `trackdyn run` without progress or plots; OpenMP across cases, MPI across ranks when
+// built with it (TRACKDYN_WITH_MPI). Each case is serial, so the results do not depend on the
+// number of threads or ranks. docs/sweep.md is the manual.
+#include "app/case_file.hpp"
+#include "app/commands.hpp"
+#include "app/dynamic_run.hpp"
+#include "app/output.hpp"
+#include "app/sweep.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef TRACKDYN_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace trackdyn::app {
+
+namespace {
+
+using sweep::Vary;
+
+// The summary metrics tabulated per case (keys of run_summary), with their chart scaling.
+struct Metric {
+    const char* key;
+    const char* title;
+    double scale;
+    const char* unit;
+    bool chart;
+    const char* file; // chart_<file>.png
+};
+constexpr Metric k_metrics[] = {
+    {"contact_force_max_N", "max wheel-rail contact force", 1e-3, "kN", true, "contact_force_max"},
+    {"contact_force_min_N", "min wheel-rail contact force", 1e-3, "kN", false, "contact_force_min"},
+    {"dynamic_increment", "dynamic increment max F / P0 - 1", 100, "%", true, "dynamic_increment"},
+    {"sleeper_reaction_max_N", "max rail-seat load", 1e-3, "kN", true, "rail_seat_load_max"},
+    {"ballast_pressure_max_Pa", "max ballast pressure", 1e-3, "kPa", true, "ballast_pressure_max"},
+    {"rail_deflection_max_m", "max rail deflection", 1e3, "mm", true, "rail_deflection_max"},
+    {"rail_moment_max_Nm", "max rail moment", 1e-3, "kN m", false, "rail_moment_max"},
+    {"foot_stress_max_Pa", "max rail-foot stress", 1e-6, "MPa", false, "foot_stress_max"},
+    {"contact_lost", "contact lost (1 = yes)", 1, "-", false, "contact_lost"},
+};
+constexpr std::size_t k_nmetrics = sizeof(k_metrics) / sizeof(k_metrics[0]);
+
+std::string num(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v); // round-trip exact: tables compare bit for bit
+    return b;
+}
+std::string short_num(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+std::string csv_field(std::string s) {
+    for (auto& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+struct Options {
+    std::string case_file, out_dir;
+    std::vector<std::string> varies, sets;
+    std::vector<double> percentiles{0.5, 0.9, 0.95, 0.99};
+    int jobs = 0; // 0: OMP_NUM_THREADS or all cores
+    bool quiet = false;
+};
+
+Options parse_options(const Args& args) {
+    Options o;
+    std::string pct;
+    po::options_description opts("options of 'trackdyn sweep'");
+    opts.add_options()("help,h", "this help")(
+        "vary,v", po::value<std::vector<std::string>>(&o.varies),
+        "KEY=VALUES, repeatable (full factorial): a list 20kN/mm,60kN/mm; lin:A:B:N; "
+        "log:A:B:N; seeds:A..B (Monte Carlo over irregularity.seed)")(
+        "out,o", po::value<std::string>(&o.out_dir),
+        "results folder (default out/sweep_<case name>); rerunning into it resumes")(
+        "jobs,j", po::value<int>(&o.jobs), "threads (default: OMP_NUM_THREADS, else all cores)")(
+        "set,s", po::value<std::vector<std::string>>(&o.sets),
+        "override a key of the base case, KEY=VALUE (repeatable)")(
+        "percentiles", po::value<std::string>(&pct),
+        "Monte Carlo percentiles in %, comma separated (default 50,90,95,99)")(
+        "quiet,q", "no progress line on stderr")("case", po::value<std::string>(&o.case_file),
+                                                 "case file (.ini)");
+    po::positional_options_description pos;
+    pos.add("case", 1);
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(args).options(opts).positional(pos).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        throw std::invalid_argument(std::string("trackdyn sweep: ") + e.what());
+    }
+    if (vm.count("help")) {
+        std::ostringstream s;
+        s << "usage: trackdyn sweep CASE.ini --vary KEY=VALUES [--vary ...] [--out DIR] [-j N] "
+             "[-q]\n"
+          << opts;
+        throw std::invalid_argument("HELP:" + s.str());
+    }
+    o.quiet = vm.count("quiet") > 0;
+    if (o.case_file.empty())
+        throw std::invalid_argument("trackdyn sweep: no case file given (usage: trackdyn sweep "
+                                    "CASE.ini --vary KEY=VALUES [--vary ...])");
+    if (o.varies.empty())
+        throw std::invalid_argument("trackdyn sweep: nothing to vary: give at least one --vary "
+                                    "KEY=VALUES, e.g. --vary pad.stiffness=20kN/mm,60kN/mm");
+    if (vm.count("jobs") && (o.jobs < 1 || o.jobs > 1024))
+        throw std::invalid_argument("trackdyn sweep: -j " + std::to_string(o.jobs) +
+                                    ": expected a thread count from 1 to 1024");
+    if (!pct.empty()) {
+        o.percentiles.clear();
+        std::stringstream ss(pct);
+        std::string item;
+        while (std::getline(ss, item, ',')) {
+            char* e = nullptr;
+            const double p = std::strtod(item.c_str(), &e);
+            if (e == item.c_str() || *e != '\0' || !(p > 0 && p < 100))
+                throw std::invalid_argument("trackdyn sweep: --percentiles '" + pct + "': '" +
+                                            item + "' is not a percentage between 0 and 100");
+            o.percentiles.push_back(p / 100);
+        }
+    }
+    if (o.out_dir.empty()) o.out_dir = "out/sweep_" + fs::path(o.case_file).stem().string();
+    return o;
+}
+
+// One case of the factorial.
+struct Case {
+    std::string id;
+    std::vector<std::size_t> idx; // into each Vary's values
+    CaseValues cv;
+    std::string hash; // of the case as used (every key), hex
+    bool done = false, failed = false;
+    nlohmann::json summary; // run_summary when done
+    std::string error;
+};
+
+std::string params_text(const std::vector<Vary>& v, const Case& c) {
+    std::string s;
+    for (std::size_t k = 0; k < v.size(); ++k)
+        s += (k ? ", " : "") + v[k].key + "=" + v[k].texts[c.idx[k]];
+    return s;
+}
+
+std::string hex(std::uint64_t h) {
+    char b[20];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+
+// A stored case result, if it is one of this very case (same hash); anything else (absent,
+// unreadable, another case) means "run it".
+bool load_done(const std::string& path, Case& c) {
+    std::ifstream in(path);
+    if (!in) return false;
+    try {
+        const auto j = nlohmann::json::parse(in);
+        if (j.at("case_hash").get<std::string>() != c.hash) return false;
+        c.summary = j.at("summary");
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+nlohmann::json case_record(const std::vector<Vary>& v, const Case& c) {
+    nlohmann::json p = nlohmann::json::object();
+    for (std::size_t k = 0; k < v.size(); ++k) p[v[k].key] = v[k].texts[c.idx[k]];
+    return {{"id", c.id}, {"parameters", p}, {"case_hash", c.hash}, {"summary", c.summary}};
+}
+
+double metric_value(const nlohmann::json& s, const char* key) {
+    if (!s.contains(key)) return NAN;
+    const auto& x = s.at(key);
+    if (x.is_boolean()) return x.get<bool>() ? 1.0 : 0.0;
+    if (x.is_number()) return x.get<double>();
+    return NAN;
+}
+
+std::string fmt_duration(double s) {
+    char b[40];
+    if (s < 90)
+        std::snprintf(b, sizeof b, "%.0f s", s);
+    else if (s < 5400)
+        std::snprintf(b, sizeof b, "%.0f min", s / 60);
+    else
+        std::snprintf(b, sizeof b, "%.1f h", s / 3600);
+    return b;
+}
+
+// MPI for the lifetime of the command, only when started by an MPI launcher (a plain
+// `trackdyn sweep` never touches MPI, so it works where no MPI runtime is set up).
+class MpiSession {
+public:
+    MpiSession() {
+#ifdef TRACKDYN_WITH_MPI
+        const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
+                              std::getenv("PMIX_RANK");
+        int init = 0;
+        MPI_Initialized(&init);
+        if (launched && !init) {
+            int provided = 0;
+            MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+            owner_ = true;
+        }
+        if (launched || init) {
+            MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+            MPI_Comm_size(MPI_COMM_WORLD, &size_);
+        }
+#endif
+    }
+    ~MpiSession() {
+#ifdef TRACKDYN_WITH_MPI
+        if (owner_) MPI_Finalize();
+#endif
+    }
+    MpiSession(const MpiSession&) = delete;
+    MpiSession& operator=(const MpiSession&) = delete;
+    int rank() const {
+        return rank_;
+    }
+    int size() const {
+        return size_;
+    }
+
+    // Rank 0 receives every rank's text (in rank order); the others get an empty vector.
+    std::vector<std::string> gather(const std::string& mine) const {
+        if (size_ == 1) return {mine};
+#ifdef TRACKDYN_WITH_MPI
+        int len = static_cast<int>(mine.size());
+        std::vector<int> lens(static_cast<std::size_t>(size_)), offs(lens.size());
+        MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+        std::string all;
+        if (rank_ == 0) {
+            int total = 0;
+            for (std::size_t i = 0; i < lens.size(); ++i) offs[i] = total, total += lens[i];
+            all.resize(static_cast<std::size_t>(total));
+        }
+        MPI_Gatherv(mine.data(), len, MPI_CHAR, all.data(), lens.data(), offs.data(), MPI_CHAR, 0,
+                    MPI_COMM_WORLD);
+        std::vector<std::string> out;
+        if (rank_ == 0)
+            for (std::size_t i = 0; i < lens.size(); ++i)
+                out.push_back(all.substr(static_cast<std::size_t>(offs[i]),
+                                         static_cast<std::size_t>(lens[i])));
+        return out;
+#else
+        return {mine};
+#endif
+    }
+
+private:
+    int rank_ = 0, size_ = 1;
+    bool owner_ = false;
+};
+
+// The progress line: printed from inside the parallel loop under a critical section.
+struct Progress {
+    std::ostream* err = nullptr; // null: quiet
+    std::size_t total = 0, done = 0, failed = 0, running = 0, skipped = 0;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now(), last{};
+    bool dirty = false;
+    void print(bool force) {
+        if (!err) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!force && now - last < std::chrono::milliseconds(500)) return;
+        last = now;
+        const double el = std::chrono::duration<double>(now - t0).count();
+        const std::size_t fin = done + failed, left = total - fin - running;
+        std::string eta = "?";
+        if (fin > 0)
+            eta = fmt_duration(el / static_cast<double>(fin) * static_cast<double>(left + running));
+        char b[200];
+        std::snprintf(b, sizeof b,
+                      "\rtrackdyn sweep: %zu/%zu done, %zu failed, %zu running, %s left  ",
+                      fin + skipped, total + skipped, failed, running, eta.c_str());
+        *err << b << std::flush;
+        dirty = true;
+    }
+    void message(const std::string& m, std::ostream& e) {
+        if (dirty) e << "\n";
+        dirty = false;
+        e << m << "\n";
+    }
+};
+
+std::string results_csv(const std::vector<Vary>& v, const std::vector<Case>& cases) {
+    std::ostringstream o;
+    o << "id,status";
+    for (const auto& x : v) {
+        o << "," << x.key;
+        if (!x.display.empty()) o << "," << x.key << "[" << x.display_unit << "]";
+    }
+    for (const auto& m : k_metrics) o << "," << m.key;
+    o << ",error\n";
+    for (const auto& c : cases) {
+        o << c.id << "," << (c.failed ? "failed" : "ok");
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            o << "," << csv_field(v[k].texts[c.idx[k]]);
+            if (!v[k].display.empty()) o << "," << num(v[k].display[c.idx[k]]);
+        }
+        for (const auto& m : k_metrics)
+            o << "," << (c.failed ? "" : num(metric_value(c.summary, m.key)));
+        o << "," << csv_field(c.error) << "\n";
+    }
+    return o.str();
+}
+
+// Groups of cases that differ only in the seed key (all cases when no seeds vary: one group per
+// case, of size 1).
+struct Group {
+    std::vector<std::size_t> idx; // the non-seed indices
+    std::vector<const Case*> members;
+};
+std::vector<Group> seed_groups(const std::vector<Vary>& v, const std::vector<Case>& cases) {
+    std::vector<Group> groups;
+    std::map<std::vector<std::size_t>, std::size_t> at;
+    for (const auto& c : cases) {
+        std::vector<std::size_t> key;
+        for (std::size_t k = 0; k < v.size(); ++k)
+            if (!v[k].seeds) key.push_back(c.idx[k]);
+        auto it = at.find(key);
+        if (it == at.end()) {
+            it = at.emplace(key, groups.size()).first;
+            groups.push_back({key, {}});
+        }
+        groups[it->second].members.push_back(&c);
+    }
+    return groups;
+}
+
+struct StatsOut {
+    std::string csv;
+    std::vector<std::string> warnings;
+};
+
+StatsOut statistics(const std::vector<Vary>& v, const std::vector<Case>& cases,
+                    const std::vector<double>& pcts) {
+    StatsOut out;
+    std::ostringstream o;
+    std::vector<std::size_t> nonseed;
+    for (std::size_t k = 0; k < v.size(); ++k)
+        if (!v[k].seeds) nonseed.push_back(k);
+    for (std::size_t k : nonseed) o << v[k].key << ",";
+    o << "metric,n,mean,se_mean,std,se_std";
+    for (int t = 1; t <= 3; ++t) o << ",mean+" << t << "std,se_mean+" << t << "std";
+    for (double p : pcts) o << ",p" << short_num(100 * p) << ",se_p" << short_num(100 * p);
+    o << "\n";
+    std::size_t n_min = static_cast<std::size_t>(-1);
+    for (const auto& g : seed_groups(v, cases)) {
+        for (const auto& m : k_metrics) {
+            std::vector<double> x;
+            for (const Case* c : g.members)
+                if (!c->failed && c->done) x.push_back(metric_value(c->summary, m.key));
+            if (x.empty()) continue;
+            n_min = std::min(n_min, x.size());
+            const auto mo = sweep::moments(x);
+            for (std::size_t i = 0; i < nonseed.size(); ++i)
+                o << csv_field(v[nonseed[i]].texts[g.idx[i]]) << ",";
+            o << m.key << "," << mo.n << "," << num(mo.mean) << "," << num(mo.se_mean) << ","
+              << num(mo.std) << "," << num(mo.se_std);
+            for (int t = 1; t <= 3; ++t)
+                o << "," << num(sweep::mean_plus_t(mo, t)) << ","
+                  << num(sweep::mean_plus_t_se(mo, t));
+            for (double p : pcts)
+                o << "," << num(sweep::percentile(x, p)) << "," << num(sweep::percentile_se(mo, p));
+            o << "\n";
+        }
+    }
+    for (double p : pcts)
+        if (n_min != static_cast<std::size_t>(-1) && !sweep::percentile_resolved(n_min, p))
+            out.warnings.push_back(
+                "an ensemble of " + std::to_string(n_min) + " does not resolve the " +
+                short_num(100 * p) + " % percentile (fewer than 5 samples beyond it; needs n >= " +
+                std::to_string(sweep::percentile_min_n(p)) +
+                "): its value is close to an extreme sample and its standard error is unreliable");
+    if (n_min != static_cast<std::size_t>(-1) && n_min < 10)
+        out.warnings.push_back("an ensemble of " + std::to_string(n_min) +
+                               " is small: the standard deviation's relative standard error is " +
+                               short_num(100 / std::sqrt(2.0 * static_cast<double>(n_min - 1))) +
+                               " %");
+    out.csv = o.str();
+    return out;
+}
+
+std::string label(const std::vector<Vary>& v, const std::vector<std::size_t>& ks,
+                  const std::vector<std::size_t>& idx) {
+    std::string s;
+    for (std::size_t i = 0; i < ks.size(); ++i)
+        s += (i ? ", " : "") + v[ks[i]].key + " = " + v[ks[i]].texts[idx[ks[i]]];
+    return s;
+}
+
+// Design charts: each charted metric against the first varied key (the first non-seed key in a
+// Monte Carlo sweep), one curve per combination of the other (non-seed) keys. With seeds: the
+// samples as dots, the mean, and mean + 3 std with its standard error as bars.
+std::vector<std::string> charts(const std::vector<Vary>& v, const std::vector<Case>& cases,
+                                const std::string& dir) {
+    std::vector<std::string> written;
+    std::vector<std::size_t> nonseed;
+    bool mc = false;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        if (v[k].seeds)
+            mc = true;
+        else
+            nonseed.push_back(k);
+    }
+    if (nonseed.empty() || v[nonseed[0]].display.empty()) return written; // nothing numeric on x
+    const std::size_t kx = nonseed[0];
+    const std::vector<std::size_t> others(nonseed.begin() + 1, nonseed.end());
+    const auto groups = seed_groups(v, cases);
+    for (const auto& m : k_metrics) {
+        if (!m.chart) continue;
+        // curve label -> data lines, in factorial order (x increasing as given).
+        std::map<std::string, std::string> curves, samples;
+        std::vector<std::string> order;
+        for (const auto& g : groups) {
+            std::vector<std::size_t> full(v.size(), 0);
+            for (std::size_t i = 0; i < nonseed.size(); ++i) full[nonseed[i]] = g.idx[i];
+            const std::string name = others.empty() ? "" : label(v, others, full);
+            if (!curves.count(name)) order.push_back(name);
+            const double x = v[kx].display[full[kx]];
+            std::vector<double> y;
+            for (const Case* c : g.members)
+                if (!c->failed && c->done) y.push_back(metric_value(c->summary, m.key) * m.scale);
+            if (y.empty()) continue;
+            const auto mo = sweep::moments(y);
+            curves[name] += num(x) + " " + num(mo.mean) + " " + num(sweep::mean_plus_t(mo, 3)) +
+                            " " + num(sweep::mean_plus_t_se(mo, 3)) + "\n";
+            for (double yi : y) samples[name] += num(x) + " " + num(yi) + "\n";
+        }
+        if (curves.empty()) continue;
+        std::ostringstream gp;
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            gp << "$c" << i << " << EOD\n" << curves[order[i]] << "EOD\n";
+            if (mc) gp << "$s" << i << " << EOD\n" << samples[order[i]] << "EOD\n";
+        }
+        const std::string xl = v[kx].key + " [" + v[kx].display_unit + "]";
+        gp << "set grid\nset key outside right top\nset xlabel '" << xl << "'\nset ylabel '"
+           << m.title << " [" << m.unit << "]'\n";
+        if (v[kx].texts.size() > 2 && v[kx].display.back() / v[kx].display.front() > 20 &&
+            v[kx].display.front() > 0)
+            gp << "set logscale x\n";
+        if (mc) {
+            std::size_t n = 0;
+            for (const auto& g : groups) n = std::max(n, g.members.size());
+            gp << "set title '" << m.title << ": " << n << " seeds, mean and mean + 3 std (bars: "
+               << "standard error)'\n";
+        } else {
+            gp << "set title '" << m.title << "'\n";
+        }
+        gp << "plot ";
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            const std::string t = order[i].empty() ? std::string(m.title) : order[i];
+            const int lc = static_cast<int>(i % 8) + 1;
+            if (i) gp << ", ";
+            if (mc)
+                gp << "$s" << i << " using 1:2 with points pt 7 ps 0.4 lc " << lc << " notitle, $c"
+                   << i << " using 1:2 with linespoints lw 2 lc " << lc << " title '" << t
+                   << " mean', $c" << i << " using 1:3 with lines lw 2 dt 2 lc " << lc << " title '"
+                   << t << " mean + 3 std', $c" << i << " using 1:3:4 with yerrorbars lc " << lc
+                   << " pt 0 notitle";
+            else
+                gp << "$c" << i << " using 1:2 with linespoints lw 2 pt 7 lc " << lc << " title '"
+                   << t << "'";
+        }
+        gp << "\n";
+        const std::string file = dir + "/chart_" + m.file + ".png";
+        if (plot_png(file, gp.str())) written.push_back(file);
+    }
+    return written;
+}
+
+} // namespace
+
+int cmd_sweep(const Args& args, std::ostream& out, std::ostream& err) {
+    const Options o = parse_options(args);
+    const MpiSession mpi;
+    const bool root = mpi.rank() == 0;
+
+    // Everything is checked before any case runs: the base case, the --vary options, and every
+    // case of the factorial as a set of values.
+    const CaseValues base = CaseValues::load(o.case_file, o.sets);
+    std::vector<Vary> v;
+    for (const auto& s : o.varies) {
+        v.push_back(sweep::parse_vary(s));
+        for (std::size_t k = 0; k + 1 < v.size(); ++k)
+            if (v[k].key == v.back().key)
+                throw std::invalid_argument(v.back().option + ": '" + v.back().key +
+                                            "' is already varied by " + v[k].option);
+    }
+    for (const auto& x : v) {
+        if (!x.seeds) continue;
+        bool spectrum_varied = false;
+        for (const auto& y : v)
+            spectrum_varied = spectrum_varied || y.key == "irregularity.spectrum";
+        if (x.key == "irregularity.seed" && !spectrum_varied &&
+            base.text("irregularity.spectrum") == "none")
+            throw std::invalid_argument(
+                x.option + ": " + base.where("irregularity.spectrum") +
+                "no random irregularity, so every seed gives the same run; set "
+                "irregularity.spectrum (e.g. german-low) in the case or with --set");
+    }
+    const auto rows = sweep::factorial(v);
+    std::vector<Case> cases;
+    cases.reserve(rows.size());
+    const int width = std::max<int>(4, static_cast<int>(std::to_string(rows.size()).size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        Case c;
+        c.idx = rows[i];
+        c.cv = base;
+        c.id = std::to_string(i);
+        c.id.insert(0,
+                    static_cast<std::size_t>(width) -
+                        std::min<std::size_t>(c.id.size(), static_cast<std::size_t>(width)),
+                    '0');
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            try {
+                c.cv.set(v[k].key, v[k].texts[rows[i][k]], v[k].option);
+            } catch (const CaseError& e) {
+                throw std::invalid_argument(e.what());
+            }
+        }
+        std::ostringstream used;
+        c.cv.write_used(used);
+        std::string text = used.str();
+        text = text.substr(text.find('\n', text.find("# Source:")) + 1); // not the file's path
+        c.hash = hex(sweep::fnv1a(text));
+        cases.push_back(std::move(c));
+    }
+
+    const std::string cdir = o.out_dir + "/cases";
+    ensure_dir(cdir);
+    std::size_t skipped = 0;
+    for (auto& c : cases)
+        if (load_done(cdir + "/" + c.id + ".json", c)) c.done = true, ++skipped;
+
+    // This rank's share, round-robin over the whole factorial (so a resumed sweep keeps the
+    // assignment), without the cases already stored.
+    std::vector<std::size_t> mine;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        if (!cases[i].done &&
+            static_cast<int>(i % static_cast<std::size_t>(mpi.size())) == mpi.rank())
+            mine.push_back(i);
+    int threads = o.jobs;
+#ifdef _OPENMP
+    if (threads == 0) threads = omp_get_max_threads();
+#else
+    threads = 1;
+#endif
+    // Each case is serial: no Eigen threads inside it, whatever the team size.
+    Eigen::setNbThreads(1);
+
+    Progress prog;
+    prog.err = (o.quiet || !root) ? nullptr : &err;
+    prog.total = mine.size();
+    prog.skipped = skipped;
+    if (root && !o.quiet)
+        err << "trackdyn sweep: " << cases.size() << " cases (" << skipped << " already stored in "
+            << cdir << "), " << mpi.size() << " rank(s) x " << threads << " thread(s)\n";
+    const auto t0 = std::chrono::steady_clock::now();
+    const long n_mine = static_cast<long>(mine.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long q = 0; q < n_mine; ++q) {
+        Case& c = cases[mine[static_cast<std::size_t>(q)]];
+#pragma omp critical(sweep_progress)
+        {
+            ++prog.running;
+            prog.print(false);
+        }
+        try {
+            const RunResult r = run_dynamic(c.cv, nullptr);
+            if (r.partial) throw std::runtime_error(r.failure);
+            c.summary = run_summary(r, c.cv);
+            write_json(cdir + "/" + c.id + ".json", case_record(v, c));
+            c.done = true;
+        } catch (const std::exception& e) {
+            c.failed = true;
+            c.error = e.what();
+        }
+#pragma omp critical(sweep_progress)
+        {
+            --prog.running;
+            ++(c.failed ? prog.failed : prog.done);
+            if (c.failed)
+                prog.message("trackdyn sweep: case " + c.id + " failed (" + params_text(v, c) +
+                                 "): " + c.error,
+                             err);
+            prog.print(false);
+        }
+    }
+    prog.print(true);
+    if (prog.dirty) err << "\n";
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    // Rank 0 gathers the others' results (their case files may sit on another machine's disk).
+    nlohmann::json part = nlohmann::json::array();
+    for (std::size_t i : mine) {
+        const auto& c = cases[i];
+        part.push_back(
+            {{"i", i}, {"failed", c.failed}, {"error", c.error}, {"summary", c.summary}});
+    }
+    const auto parts = mpi.gather(part.dump());
+    if (!root) return 0;
+    for (std::size_t r = 1; r < parts.size(); ++r) {
+        for (const auto& x : nlohmann::json::parse(parts[r])) {
+            auto& c = cases[x.at("i").get<std::size_t>()];
+            c.failed = x.at("failed").get<bool>();
+            c.error = x.at("error").get<std::string>();
+            c.summary = x.at("summary");
+            c.done = !c.failed;
+            const std::string f = cdir + "/" + c.id + ".json";
+            if (c.done && !fs::exists(f)) write_json(f, case_record(v, c));
+        }
+    }
+
+    std::size_t n_failed = 0;
+    for (const auto& c : cases) n_failed += c.failed;
+    write_atomic(o.out_dir + "/results.csv", results_csv(v, cases));
+    bool mc = false;
+    for (const auto& x : v) mc = mc || x.seeds;
+    StatsOut st;
+    if (mc) {
+        st = statistics(v, cases, o.percentiles);
+        write_atomic(o.out_dir + "/statistics.csv", st.csv);
+    }
+    const auto pngs = charts(v, cases, o.out_dir);
+    nlohmann::json info;
+    info["command"] = "sweep";
+    info["case"] = o.case_file;
+    info["version"] = TRACKDYN_VERSION;
+    info["vary"] = o.varies;
+    info["cases"] = cases.size();
+    info["failed"] = n_failed;
+    info["resumed"] = skipped;
+    info["ranks"] = mpi.size();
+    info["threads"] = threads;
+    info["wall_time_s"] = elapsed;
+    info["warnings"] = st.warnings;
+    nlohmann::json fl = nlohmann::json::array();
+    for (const auto& c : cases)
+        if (c.failed)
+            fl.push_back({{"id", c.id}, {"parameters", params_text(v, c)}, {"error", c.error}});
+    info["failures"] = fl;
+    write_json(o.out_dir + "/sweep.json", info);
+
+    out << "trackdyn sweep: " << o.case_file << ": " << cases.size() << " cases, "
+        << cases.size() - skipped << " run now, " << skipped << " resumed, " << n_failed
+        << " failed; " << mpi.size() << " rank(s) x " << threads << " thread(s), "
+        << short_num(elapsed) << " s\n";
+    for (const auto& w : st.warnings) out << "warning: " << w << "\n";
+    if (mc) {
+        // The design value of the headline metric per group.
+        out << "\nmax contact force [kN], mean + t std over the seeds:\n";
+        for (const auto& g : seed_groups(v, cases)) {
+            std::vector<double> x;
+            for (const Case* c : g.members)
+                if (c->done && !c->failed)
+                    x.push_back(metric_value(c->summary, "contact_force_max_N") * 1e-3);
+            if (x.empty()) continue;
+            const auto m = sweep::moments(x);
+            std::string name;
+            std::size_t i = 0;
+            for (std::size_t k = 0; k < v.size(); ++k)
+                if (!v[k].seeds)
+                    name += (name.empty() ? "" : ", ") + v[k].key + "=" + v[k].texts[g.idx[i++]];
+            char b[240];
+            std::snprintf(b, sizeof b,
+                          "  %-40s n = %3zu  mean %8.2f  std %6.2f  mean+3std %8.2f +- %.2f\n",
+                          name.c_str(), m.n, m.mean, m.std, sweep::mean_plus_t(m, 3),
+                          sweep::mean_plus_t_se(m, 3));
+            out << b;
+        }
+    }
+    out << "\nwritten: " << o.out_dir << "/{results.csv" << (mc ? ", statistics.csv" : "")
+        << ", sweep.json, cases/*.json";
+    for (const auto& p : pngs) out << ", " << fs::path(p).filename().string();
+    out << "}\n";
+    if (n_failed) {
+        err << "trackdyn: error: " << n_failed << " of " << cases.size()
+            << " cases failed (listed above and in " << o.out_dir
+            << "/sweep.json); rerun to retry them\n";
+        return 3;
+    }
+    return 0;
+}
+
+} // namespace trackdyn::app
