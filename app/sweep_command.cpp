@@ -85,6 +85,7 @@ struct Options {
     std::vector<double> percentiles{0.5, 0.9, 0.95, 0.99};
     int jobs = 0; // 0: OMP_NUM_THREADS or all cores
     bool quiet = false;
+    bool charts = true;
 };
 
 Options parse_options(const Args& args) {
@@ -102,8 +103,8 @@ Options parse_options(const Args& args) {
         "override a key of the base case, KEY=VALUE (repeatable)")(
         "percentiles", po::value<std::string>(&pct),
         "Monte Carlo percentiles in %, comma separated (default 50,90,95,99)")(
-        "quiet,q", "no progress line on stderr")("case", po::value<std::string>(&o.case_file),
-                                                 "case file (.ini)");
+        "no-charts", "write no PNG charts (tables only)")("quiet,q", "no progress line on stderr")(
+        "case", po::value<std::string>(&o.case_file), "case file (.ini)");
     po::positional_options_description pos;
     pos.add("case", 1);
     po::variables_map vm;
@@ -121,6 +122,7 @@ Options parse_options(const Args& args) {
         throw std::invalid_argument("HELP:" + s.str());
     }
     o.quiet = vm.count("quiet") > 0;
+    o.charts = vm.count("no-charts") == 0;
     if (o.case_file.empty())
         throw std::invalid_argument("trackdyn sweep: no case file given (usage: trackdyn sweep "
                                     "CASE.ini --vary KEY=VALUES [--vary ...])");
@@ -648,7 +650,7 @@ int cmd_sweep(const Args& args, std::ostream& out, std::ostream& err) {
         st = statistics(v, cases, o.percentiles);
         write_atomic(o.out_dir + "/statistics.csv", st.csv);
     }
-    const auto pngs = charts(v, cases, o.out_dir);
+    const auto pngs = o.charts ? charts(v, cases, o.out_dir) : std::vector<std::string>{};
     nlohmann::json info;
     info["command"] = "sweep";
     info["case"] = o.case_file;

@@ -196,7 +196,7 @@ TEST_CASE("percentile resolution rule", "[sweep]") {
 
 // ---- the --vary grammar ----------------------------------------------------------------------
 
-TEST_CASE("--vary lists and ranges with units", "[sweep]") {
+TEST_CASE("vary: lists and ranges with units", "[sweep]") {
     const Vary l = app::sweep::parse_vary("pad.stiffness=20kN/mm, 60kN/mm");
     REQUIRE(l.texts == std::vector<std::string>{"20kN/mm", "60kN/mm"});
     CHECK(l.display == std::vector<double>{20, 60});
@@ -231,7 +231,7 @@ TEST_CASE("--vary lists and ranges with units", "[sweep]") {
     CHECK(rows[6] == std::vector<std::size_t>{1, 0});
 }
 
-TEST_CASE("--vary bad input names the option and what was expected", "[sweep]") {
+TEST_CASE("vary: bad input names the option and what was expected", "[sweep]") {
     auto msg = [](const std::string& opt) {
         try {
             app::sweep::parse_vary(opt);
@@ -252,7 +252,7 @@ TEST_CASE("--vary bad input names the option and what was expected", "[sweep]") 
     CHECK_THAT(msg("pad.stiffness=seeds:1..5"), Contains("seeds:A..B needs an integer key"));
     CHECK_THAT(msg("irregularity.seed=seeds:5..1"), Contains("malformed seed range"));
     CHECK_THAT(msg("pad.stiffness=lin:20kg:60kg:3"), Contains("A = '20kg'"));
-    CHECK_THAT(msg("pad.stiffness=log:0kN/mm:60kN/mm:3"), Contains("log range needs A > 0"));
+    CHECK_THAT(msg("defect.depth=log:0mm:1mm:3"), Contains("log range needs A > 0"));
     CHECK_THAT(msg("vehicle.model=unsprung,tram"), Contains("value 'tram'"));
     CHECK_THAT(msg("output.sections=1,2"), Contains("cannot be varied"));
     CHECK_THAT(msg("pad.stiffness"), Contains("expected KEY=VALUES"));
@@ -311,10 +311,13 @@ TEST_CASE("sweep: bad --vary input stops before any case runs", "[sweep]") {
 TEST_CASE("sweep: the same table with 1 and 2 threads; interrupt and resume", "[sweep]") {
     const auto ini = write_case("sweep_rows", small_case());
     const std::string vary = " --vary pad.stiffness=30kN/mm,120kN/mm --vary "
-                             "vehicle.speed=lin:100km/h:250km/h:3 -q";
+                             "vehicle.speed=lin:100km/h:250km/h:3 -q --no-charts";
     const auto d1 = test::temp_path("sweep_j1"), d2 = test::temp_path("sweep_j2");
+    // Only this run draws the charts (gnuplot costs more than these small cases).
+    std::string with_charts = vary;
+    with_charts.erase(with_charts.find(" --no-charts"), 12);
     const auto r1 =
-        test::run_trackdyn("sweep " + ini.string() + vary + " -j 1 --out " + d1.string());
+        test::run_trackdyn("sweep " + ini.string() + with_charts + " -j 1 --out " + d1.string());
     INFO(r1.output);
     REQUIRE(r1.code == 0);
     const auto r2 =
@@ -370,7 +373,7 @@ TEST_CASE("sweep: the same table with 1 and 2 threads; interrupt and resume", "[
 TEST_CASE("sweep: the same table with 1 and 2 MPI ranks", "[sweep][mpi]") {
     const auto ini = write_case("sweep_mpi", small_case());
     const std::string vary = " --vary pad.stiffness=30kN/mm,120kN/mm --vary "
-                             "vehicle.speed=100km/h,200km/h -q -j 1";
+                             "vehicle.speed=100km/h,200km/h -q -j 1 --no-charts";
     const auto d1 = test::temp_path("sweep_mpi1"), d2 = test::temp_path("sweep_mpi2");
     const auto r1 = test::run_trackdyn("sweep " + ini.string() + vary + " --out " + d1.string());
     REQUIRE(r1.code == 0);
