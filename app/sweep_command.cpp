@@ -619,18 +619,23 @@ int cmd_sweep(const Args& args, std::ostream& out, std::ostream& err) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    // Rank 0 gathers the others' results (their case files may sit on another machine's disk).
+    // Rank 0 gathers the others' results, those run now and those they resumed from their own
+    // disk (the ranks need not share one).
     nlohmann::json part = nlohmann::json::array();
-    for (std::size_t i : mine) {
-        const auto& c = cases[i];
-        part.push_back(
-            {{"i", i}, {"failed", c.failed}, {"error", c.error}, {"summary", c.summary}});
-    }
+    if (!root)
+        for (std::size_t i = static_cast<std::size_t>(mpi.rank()); i < cases.size();
+             i += static_cast<std::size_t>(mpi.size())) {
+            const auto& c = cases[i];
+            if (c.done || c.failed)
+                part.push_back(
+                    {{"i", i}, {"failed", c.failed}, {"error", c.error}, {"summary", c.summary}});
+        }
     const auto parts = mpi.gather(part.dump());
     if (!root) return 0;
     for (std::size_t r = 1; r < parts.size(); ++r) {
         for (const auto& x : nlohmann::json::parse(parts[r])) {
-            auto& c = cases[x.at("i").get<std::size_t>()];
+            auto& c = cases.at(x.at("i").get<std::size_t>());
+            if (c.done) continue; // resumed here already
             c.failed = x.at("failed").get<bool>();
             c.error = x.at("error").get<std::string>();
             c.summary = x.at("summary");
@@ -639,6 +644,11 @@ int cmd_sweep(const Args& args, std::ostream& out, std::ostream& err) {
             if (c.done && !fs::exists(f)) write_json(f, case_record(v, c));
         }
     }
+    for (auto& c : cases)
+        if (!c.done && !c.failed) { // cannot happen unless a rank lost a case: say so
+            c.failed = true;
+            c.error = "no result was gathered for this case";
+        }
 
     std::size_t n_failed = 0;
     for (const auto& c : cases) n_failed += c.failed;

@@ -369,6 +369,25 @@ TEST_CASE("sweep: the same table with 1 and 2 threads; interrupt and resume", "[
     CHECK(read_text(d3 / "results.csv") == t1);
 }
 
+TEST_CASE("sweep: a failed case is reported with its parameters, the others go on", "[sweep]") {
+    const auto ini = write_case("sweep_fail", small_case());
+    const auto d = test::temp_path("sweep_fail_out");
+    // 3000 km/h is above the track's critical speed: that case is refused by the run's checks.
+    const auto r = test::run_trackdyn("sweep " + ini.string() +
+                                      " --vary vehicle.speed=100km/h,3000km/h -q --no-charts "
+                                      "--out " +
+                                      d.string());
+    INFO(r.output);
+    CHECK(r.code == 3);
+    using Catch::Matchers::Contains;
+    CHECK_THAT(r.output, Contains("case 0001 failed (vehicle.speed=3000km/h)") &&
+                             Contains("critical speed") && Contains("1 of 2 cases failed"));
+    const std::string t = read_text(d / "results.csv");
+    CHECK(t.find("0000,ok,100km/h") != std::string::npos);
+    CHECK(t.find("0001,failed,3000km/h") != std::string::npos);
+    CHECK(count_cases(d) == 1); // the failed case is not stored: a rerun retries it
+}
+
 #ifdef TRACKDYN_WITH_MPI
 TEST_CASE("sweep: the same table with 1 and 2 MPI ranks", "[sweep][mpi]") {
     const auto ini = write_case("sweep_mpi", small_case());
