@@ -14,6 +14,7 @@ std::vector<KeySpec> build_schema() {
     add_sdof_keys(keys);
     add_compare_keys(keys);
     add_receptance_keys(keys);
+    add_irregularity_keys(keys);
     return keys;
 }
 

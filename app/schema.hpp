@@ -49,5 +49,7 @@ void add_sdof_keys(std::vector<KeySpec>& keys); // [sdof] and [design]: app/sche
 void add_compare_keys(std::vector<KeySpec>& keys);
 // Loss factors (inserted into their sections) and the [receptance] section.
 void add_receptance_keys(std::vector<KeySpec>& keys);
+// [irregularity]: a seeded random profile from a PSD (app/schema_irregularity.cpp).
+void add_irregularity_keys(std::vector<KeySpec>& keys);
 
 } // namespace trackdyn::app
