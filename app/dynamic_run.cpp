@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -227,6 +228,38 @@ RunSetup setup_run(const CaseValues& cv) {
                              "shortest defect wavelength " +
                              std::to_string(lmin) + " m; raise track.elements_per_bay");
     s.method = cv.text("solver.method");
+
+    if (cv.text("solver.window") == "on") {
+        if (s.method == "ida")
+            throw CaseError(cv.where("solver.window") + "the moving window works with "
+                                                        "solver.method = newmark or hht, not ida");
+        if (!cv.repeated("track.override").empty() || !cv.repeated("track.ramp").empty())
+            throw CaseError(cv.where("solver.window") + "the moving window needs a homogeneous "
+                                                        "track (no track.override / track.ramp)");
+        const double ahead =
+            cv.number_opt("solver.window_ahead").value_or(3 * std::numbers::pi / beta + 2);
+        const double behind =
+            cv.number_opt("solver.window_behind").value_or(6 * std::numbers::pi / beta + 5);
+        // The window's ends must be where the response has decayed (2 pi / beta: 0.2 %).
+        for (auto [key, len] :
+             {std::pair{"solver.window_ahead", ahead}, std::pair{"solver.window_behind", behind}})
+            if (len < 2 * std::numbers::pi / beta) {
+                std::ostringstream m;
+                m << cv.where(key)
+                  << "the window must reach at least 2 pi / beta = " << 2 * std::numbers::pi / beta
+                  << " m beyond the wheels, where the track's "
+                  << "response has decayed to 0.2 %";
+                throw CaseError(m.str());
+            }
+        const double a = t.spacing;
+        s.window = true;
+        s.window_track = t;
+        s.window_origin = std::floor((s.x_start - Lv - behind) / a) * a;
+        s.window_shift_at = s.x_start - s.window_origin + a;
+        const int n = static_cast<int>(std::ceil((s.window_shift_at + ahead) / a)) + 1;
+        s.window_track.sleepers = n;
+        s.window_track.supports.assign(n, t.supports.front());
+    }
     return s;
 }
 
@@ -268,23 +301,31 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
     RunResult r;
     r.setup = setup_run(cv);
     auto& s = r.setup;
-    const fem::TrackModel tm(s.track);
+    // The integrated model: the route itself, or the moving window over it. Positions in the
+    // model are route positions minus `origin` (0 without a window).
+    const fem::TrackModel tm(s.window ? s.window_track : s.track);
     r.dofs = tm.dofs();
     const solver::CoupledModel model(tm, s.veh, s.law, s.irr, s.speed, s.x_start);
     const int W = model.wheels();
     const double xc = centre_x(s.track);
+    const double a_bay = s.track.spacing;
+    double origin = s.window ? s.window_origin : 0.0;
+    auto route_sleeper = [&](int j) { return j + static_cast<int>(std::lround(origin / a_bay)); };
+    const double Lm = tm.spec().length();
+    auto in_model = [&](double x_route) { return x_route - origin >= 0 && x_route - origin <= Lm; };
     const double area = cv.number("sleeper.bearing_area");
 
     // Static reference: the static wheel loads standing with the first wheel over the centre
     // sleeper.
     {
         std::vector<fem::AxleLoad> loads;
+        const double xm = centre_x(tm.spec());
         for (int w = 0; w < W; ++w) {
-            const double x = xc + s.veh.wheels[w].offset;
+            const double x = xm + s.veh.wheels[w].offset;
             if (x >= 0) loads.push_back({x, s.static_loads[w]});
         }
         const auto st = solver::solve_static(tm, loads);
-        for (int j = 0; j < s.track.sleepers; ++j)
+        for (int j = 0; j < tm.spec().sleepers; ++j)
             r.seat_static_max = std::max(r.seat_static_max, st.support(j).pad);
     }
 
@@ -305,9 +346,13 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
             o.gamma = cv.number("solver.gamma");
             o.beta = cv.number("solver.beta");
         }
+        if (s.window) {
+            o.window_origin = s.window_origin;
+            o.window_shift_at = s.window_shift_at;
+        }
         integ = std::make_unique<solver::Newmark>(model, o);
     }
-    const solver::State s0 = solver::static_equilibrium(model, 0);
+    const solver::State s0 = solver::static_equilibrium(model, 0, origin);
     integ->start(s0);
 
     // Output columns.
@@ -360,10 +405,12 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
     const long every = *cv.integer_opt("output.every");
     const long nsteps = static_cast<long>(std::ceil(s.t_end / s.dt - 1e-9));
 
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     auto record = [&](const solver::State& st, long k) {
-        std::vector<std::pair<double, double>> loads;
+        origin = integ->origin();
+        std::vector<std::pair<double, double>> loads; // in model coordinates
         for (int w = 0; w < W; ++w) {
-            loads.emplace_back(model.wheel_x(w, st.t), st.F[w]);
+            loads.emplace_back(model.wheel_x(w, st.t) - origin, st.F[w]);
             r.F_max[w] = std::max(r.F_max[w], st.F[w]);
             r.F_min[w] = std::min(r.F_min[w], st.F[w]);
             const bool lost = !model.is_force(w) && st.F[w] <= 0;
@@ -375,9 +422,11 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
                 loss_start[w] = -1;
             }
         }
-        for (int j = 0; j < s.track.sleepers; ++j) {
+        for (int j = 0; j < tm.spec().sleepers; ++j) {
+            const int jr = route_sleeper(j);
+            if (jr < 0 || jr >= s.track.sleepers) continue;
             const auto f = fem::support_forces(tm, j, st.u, &st.v);
-            auto& e = r.envelope[j];
+            auto& e = r.envelope[jr];
             e.pad_max = std::max(e.pad_max, f.pad);
             e.pad_min = std::min(e.pad_min, f.pad);
             e.bal_max = std::max(e.bal_max, f.ballast);
@@ -386,8 +435,7 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
             e.w_max = std::max(e.w_max, w);
             e.w_min = std::min(e.w_min, w);
             const double M =
-                rail_moment(tm, ke, me, ce, st,
-                            std::min(tm.sleeper_x(j), s.track.length() * (1 - 1e-12)), loads);
+                rail_moment(tm, ke, me, ce, st, std::min(tm.sleeper_x(j), Lm * (1 - 1e-12)), loads);
             e.M_max = std::max(e.M_max, M);
             e.M_min = std::min(e.M_min, M);
         }
@@ -396,16 +444,24 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
         for (int w = 0; w < W; ++w) {
             const int dof = s.veh.wheels[w].dof;
             row.push_back(st.F[w]);
-            row.push_back(dof >= 0 ? st.y[dof] : rail_w(tm, st.u, model.wheel_x(w, st.t)));
+            row.push_back(dof >= 0 ? st.y[dof] : rail_w(tm, st.u, model.wheel_x(w, st.t) - origin));
             row.push_back(dof >= 0 ? st.ya[dof] : 0.0);
         }
-        for (double x : sections) {
-            row.push_back(rail_w(tm, st.u, xc + x));
-            row.push_back(rail_moment(tm, ke, me, ce, st,
-                                      std::min(xc + x, s.track.length() * (1 - 1e-12)), loads));
+        for (double x : sections) { // NaN while a window does not cover the section
+            const bool in = in_model(xc + x);
+            row.push_back(in ? rail_w(tm, st.u, xc + x - origin) : nan);
+            row.push_back(in ? rail_moment(tm, ke, me, ce, st,
+                                           std::min(xc + x - origin, Lm * (1 - 1e-12)), loads)
+                             : nan);
         }
         for (int j : out_sl) {
-            const auto f = fem::support_forces(tm, j, st.u, &st.v);
+            const int jm = j - route_sleeper(0);
+            if (jm < 0 || jm >= tm.spec().sleepers) {
+                row.push_back(nan);
+                row.push_back(nan);
+                continue;
+            }
+            const auto f = fem::support_forces(tm, jm, st.u, &st.v);
             row.push_back(f.pad);
             row.push_back(f.ballast);
         }
@@ -469,6 +525,11 @@ nlohmann::json run_summary(const RunResult& r, const CaseValues& cv) {
     j["case"] = cv.file();
     j["version"] = TRACKDYN_VERSION;
     j["method"] = s.method;
+    j["window"] = s.window;
+    if (s.window) {
+        j["window_sleepers"] = s.window_track.sleepers;
+        j["window_length_m"] = s.window_track.length();
+    }
     j["partial"] = r.partial;
     if (r.partial) j["failure"] = r.failure;
     j["steps"] = r.steps;
@@ -518,6 +579,14 @@ void print_run(const RunResult& r, const CaseValues& cv, std::ostream& out) {
         s.track.sleepers, s.track.length(), r.dofs, cv.text("vehicle.model").c_str(),
         s.veh.wheels.size(), s.speed, s.speed * 3.6, s.method.c_str(), s.dt, r.steps, s.t_end);
     out << buf;
+    if (s.window) {
+        std::snprintf(
+            buf, sizeof buf,
+            "moving window: %d sleepers (%.1f m) around the vehicle, moved on %ld times\n\n",
+            s.window_track.sleepers, s.window_track.length(),
+            r.statistics.count("window_shifts") ? r.statistics.at("window_shifts") : 0L);
+        out << buf;
+    }
     if (r.partial) out << "PARTIAL RESULT: " << r.failure << "\n\n";
     auto line = [&](const char* name, double v, double scale, const char* unit) {
         std::snprintf(buf, sizeof buf, "%-34s %12.4f %s\n", name, v * scale, unit);

@@ -16,7 +16,12 @@ namespace trackdyn::app {
 vehicle::Vehicle build_vehicle(const CaseValues& cv);
 
 struct RunSetup {
-    fem::TrackSpec track;
+    fem::TrackSpec track; // the route (positions, the centre sleeper, envelopes)
+    // With solver.window = on: the moving window that is integrated instead of the route.
+    bool window = false;
+    fem::TrackSpec window_track;
+    double window_origin = 0;   // route x of the window's first sleeper at t = 0 [m]
+    double window_shift_at = 0; // window x of the front wheel at which the window moves on [m]
     vehicle::Vehicle veh;
     vehicle::ContactLaw law;
     geometry::Irregularity irr;

@@ -142,6 +142,16 @@ void add_dynamics_keys(std::vector<KeySpec>& keys) {
         keys.push_back(k);
     }
 
+    keys.push_back(pick("solver.window", {"off", "on"}, "off",
+                        "moving window (Newmark/HHT on a homogeneous track): integrate a fixed "
+                        "stretch of track around the vehicle that moves on by one sleeper bay at a "
+                        "time, so that long routes cost the same per step"));
+    keys.push_back(num("solver.window_ahead", dim::length, "m", "auto",
+                       "window track ahead of the front wheel; auto: 3 pi / beta + 2 m"));
+    keys.push_back(num("solver.window_behind", dim::length, "m", "auto",
+                       "window track behind the last wheel; auto: 6 pi / beta + 5 m (the wave "
+                       "field trails behind a moving load)"));
+
     // [output]
     {
         KeySpec k = mk("output.every", Kind::Integer, dim::none, "-", "1", 1, false,

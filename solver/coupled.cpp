@@ -19,7 +19,7 @@ CoupledModel::Shape CoupledModel::shape(int w, double t, double origin) const {
     return {track_->element_dofs(p.element), track_->shape(p)};
 }
 
-State static_equilibrium(const CoupledModel& m, double t) {
+State static_equilibrium(const CoupledModel& m, double t, double origin) {
     const int n = m.track().dofs(), nv = m.vehicle().dofs, W = m.wheels();
     const auto& veh = m.vehicle();
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
@@ -31,7 +31,7 @@ State static_equilibrium(const CoupledModel& m, double t) {
     std::vector<CoupledModel::Shape> sh;
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, W);
     for (int w = 0; w < W; ++w) {
-        sh.push_back(m.shape(w, t));
+        sh.push_back(m.shape(w, t, origin));
         for (int i = 0; i < 4; ++i) N(sh[w].dofs[i], w) += sh[w].n[i];
     }
     const Eigen::MatrixXd S = ldlt.solve(N);

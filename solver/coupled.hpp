@@ -65,6 +65,7 @@ struct State {
 // Static equilibrium of vehicle and track at time t (no inertia, no damping), by Newton on the
 // vehicle DOFs and contact forces with the track condensed to its flexibility at the wheels.
 // Throws std::runtime_error when it does not converge (e.g. a wheel would hang in the air).
-State static_equilibrium(const CoupledModel& m, double t = 0);
+// `origin`: as for CoupledModel::shape (a moving window's initial position on the route).
+State static_equilibrium(const CoupledModel& m, double t = 0, double origin = 0);
 
 } // namespace trackdyn::solver

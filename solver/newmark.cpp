@@ -101,7 +101,7 @@ int Newmark::column(int dof) {
 void Newmark::start(const State& s) {
     s_ = s;
     step_ = 0;
-    origin_ = 0;
+    origin_ = o_.window_origin;
     prev_shape_.resize(m_->wheels());
     for (int w = 0; w < m_->wheels(); ++w) prev_shape_[w] = m_->shape(w, s.t, origin_);
     force_scale_ = std::max(1.0, s.F.cwiseAbs().maxCoeff());

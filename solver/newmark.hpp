@@ -31,6 +31,7 @@ struct NewmarkOptions {
     // Moving window: when > 0, the model shifts back by one bay each time the front wheel's
     // position in the model passes this x [m]. Needs identical support stacks at every sleeper.
     double window_shift_at = 0;
+    double window_origin = 0; // where the model's x = 0 lies on the route at the start [m]
     // HHT: beta = (1 - alpha)^2 / 4, gamma = (1 - 2 alpha) / 2.
     static NewmarkOptions hht(double dt, double alpha);
 };
