@@ -1,6 +1,8 @@
 // trackdyn's stepping benchmarks. Every figure is per step and per DOF, so that sizes compare;
 // baselines (the triangular-solve floor, the naive re-assemble-and-refactorise scheme) are measured
 // in the same run so that every claim is a ratio. Run: bench/run.sh (writes JSON).
+#include "app/case_file.hpp"
+#include "app/dynamic_run.hpp"
 #include "fem/track.hpp"
 #include "geometry/defects.hpp"
 #include "solver/banded.hpp"
@@ -9,8 +11,11 @@
 #include "vehicle/vehicle.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #include <benchmark/benchmark.h>
 #include <memory>
+#include <omp.h>
+#include <string>
 
 namespace td = trackdyn;
 
@@ -68,7 +73,10 @@ struct Case {
     td::solver::CoupledModel model;
     Case(long n, Veh v)
         : track(paper_track(sleepers_for(n))),
-          model(track, make_vehicle(v), {}, cosine_dip(track), 55.0, track.spec().length() * 0.5) {}
+          model(track, make_vehicle(v), {}, cosine_dip(track), 55.0, start_x(track, v)) {}
+    static double start_x(const td::fem::TrackModel& t, Veh v) {
+        return std::max(t.spec().length() * 0.5, make_vehicle(v).length() + 10.0);
+    }
     static td::geometry::Irregularity cosine_dip(const td::fem::TrackModel& t) {
         td::geometry::Irregularity irr;
         irr.dips.push_back({t.spec().length() * 0.5 + 1.0, 3.75, 1e-3});
@@ -162,8 +170,24 @@ template <Veh V> void BM_Step(benchmark::State& st) {
     per_dof(st, c.track.dofs());
 }
 
+// As several peers do: re-assemble and refactorise every step, then one solve. Two variants:
+// with a general sparse LU (what a call like scipy's spsolve does: SuperLU with COLAMD), and with
+// the best library factorisation for this matrix (Eigen's LDL^T in the natural banded order).
+void BM_NaiveStepLU(benchmark::State& st) {
+    Case c(st.range(0), Veh::Force);
+    td::solver::NewmarkCoefficients k(3.5e-5, 0.5, 0.25, 0);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(c.track.dofs()), x;
+    for (auto _ : st) {
+        auto s = td::fem::assemble_sparse(c.track);
+        Eigen::SparseMatrix<double> A = k.c0 * s.M + k.c1 * s.C + s.K;
+        Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> f(A);
+        x = f.solve(b + s.M * b + s.C * b);
+        benchmark::DoNotOptimize(x.data());
+    }
+    per_dof(st, c.track.dofs());
+}
+
 void BM_NaiveStep(benchmark::State& st) {
-    // As several peers do: re-assemble and refactorise every step, then one solve.
     Case c(st.range(0), Veh::Force);
     td::solver::NewmarkCoefficients k(3.5e-5, 0.5, 0.25, 0);
     Eigen::VectorXd b = Eigen::VectorXd::Ones(c.track.dofs()), x;
@@ -179,6 +203,76 @@ void BM_NaiveStep(benchmark::State& st) {
     per_dof(st, c.track.dofs());
 }
 
+// Long routes: the full-length model of a route of L metres against the moving window over it.
+// Time per step must not grow with L with the window; memory is reported as the model's bytes.
+void BM_Route(benchmark::State& st) {
+    const double L = static_cast<double>(st.range(0));
+    const bool window = st.range(1) != 0;
+    const int route_sleepers = static_cast<int>(L / 0.6) + 1;
+    const int sleepers = window ? 54 : route_sleepers; // the window of cases/paper_dynamic.ini
+    td::fem::TrackModel track(paper_track(sleepers));
+    td::geometry::Irregularity irr;
+    // A defect every 50 m along the route, so that the wheel keeps working.
+    for (double x = 25; x < L; x += 50) irr.dips.push_back({x, 3.75, 1e-3});
+    const double x0 = window ? 20.0 : 20.0; // front wheel 20 m from the route start
+    td::solver::CoupledModel model(track, make_vehicle(Veh::Hertz), {}, irr, 55.0, x0);
+    td::solver::NewmarkOptions o;
+    o.dt = 3.5e-5;
+    if (window) {
+        o.window_origin = 0;
+        o.window_shift_at = x0 + 0.6;
+    }
+    td::solver::Newmark nm(model, o);
+    nm.start(td::solver::static_equilibrium(model, 0, 0));
+    for (auto _ : st) nm.step();
+    const double n = track.dofs();
+    st.counters["dofs"] = n;
+    // Banded factor (p + 1 per row), state and work vectors (about 10), influence columns (16).
+    st.counters["model_MB"] = n * (nm.factor().bandwidth() + 1 + 10 + 16) * 8 / 1e6;
+    st.counters["s_per_step"] = benchmark::Counter(
+        1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// A whole `trackdyn run` of the paper's case (integration and output recording), and the same
+// with IDA: seconds of computing per simulated second, and the peak contact force of each so
+// that their accuracy can be compared (equal to 0.1 %).
+void BM_PaperRun(benchmark::State& st) {
+    const bool ida = st.range(0) != 0;
+    std::vector<std::string> sets;
+    if (ida) sets.push_back("solver.method=ida");
+    const auto cv = td::app::CaseValues::load(
+        std::string(TRACKDYN_SOURCE_DIR) + "/cases/paper_dynamic.ini", sets);
+    double peak = 0, sim = 0;
+    long steps = 0;
+    for (auto _ : st) {
+        const auto r = td::app::run_dynamic(cv, nullptr);
+        peak = r.F_max[0];
+        sim = r.setup.t_end;
+        steps = r.steps;
+    }
+    st.counters["peak_N"] = peak;
+    st.counters["steps"] = static_cast<double>(steps);
+    st.counters["s_per_sim_s"] = benchmark::Counter(
+        sim, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Throughput of independent cases (a sweep): 1 thread against 2, side by side.
+void BM_Throughput(benchmark::State& st) {
+    const int threads = static_cast<int>(st.range(0));
+    const auto cv =
+        td::app::CaseValues::load(std::string(TRACKDYN_SOURCE_DIR) + "/cases/paper_dynamic.ini");
+    const int cases = 8;
+    for (auto _ : st) {
+#pragma omp parallel for num_threads(threads) schedule(dynamic)
+        for (int c = 0; c < cases; ++c) {
+            const auto r = td::app::run_dynamic(cv, nullptr);
+            benchmark::DoNotOptimize(r.F_max.data());
+        }
+    }
+    st.counters["cases_per_s"] =
+        benchmark::Counter(cases, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 } // namespace
 
 #define SIZES Arg(2000)->Arg(20000)->Arg(200000)->Unit(benchmark::kMicrosecond)
@@ -192,5 +286,16 @@ BENCHMARK(BM_Step<Veh::Hertz>)->Name("BM_Step/hertz")->SIZES;
 BENCHMARK(BM_Step<Veh::HalfCar>)->Name("BM_Step/halfcar")->SIZES;
 BENCHMARK(BM_Step<Veh::Train>)->Name("BM_Step/train3")->SIZES;
 BENCHMARK(BM_NaiveStep)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NaiveStepLU)->Arg(2000)->Arg(20000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Route)
+    ->Args({100, 0})
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({100, 1})
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Throughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

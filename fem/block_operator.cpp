@@ -27,14 +27,45 @@ BlockOperator::BlockOperator(const TrackModel& model, Matrix which) {
                 throw std::logic_error("BlockOperator: unexpected block size");
             }
         });
+    // A chain: one matrix, each element's second node is the next element's first, and every
+    // node's two DOFs are consecutive.
+    chain_ = m4_.size() == 1 && !e4_.empty();
+    for (std::size_t k = 0; chain_ && k < e4_.size(); ++k) {
+        const auto& e = e4_[k];
+        chain_ = e.d[1] == e.d[0] + 1 && e.d[3] == e.d[2] + 1 &&
+                 (k + 1 == e4_.size() || e4_[k + 1].d[0] == e.d[2]);
+    }
+    if (chain_) {
+        for (const auto& e : e4_) node_dof_.push_back(e.d[0]);
+        node_dof_.push_back(e4_.back().d[2]);
+    }
 }
 
 void BlockOperator::apply_add(const double* x, double* y) const {
-    for (const auto& e : e4_) {
-        const Eigen::Matrix4d& m = m4_[e.m];
-        const double x0 = x[e.d[0]], x1 = x[e.d[1]], x2 = x[e.d[2]], x3 = x[e.d[3]];
-        for (int i = 0; i < 4; ++i)
-            y[e.d[i]] += m(i, 0) * x0 + m(i, 1) * x1 + m(i, 2) * x2 + m(i, 3) * x3;
+    if (chain_) {
+        // Node i gathers the rows of its left element (rows 2, 3) and right element (rows 0, 1).
+        const Eigen::Matrix4d& m = m4_[0];
+        const int nn = static_cast<int>(node_dof_.size());
+        for (int i = 0; i < nn; ++i) {
+            const int d = node_dof_[i];
+            double yw = 0, yt = 0;
+            if (i > 0) {
+                const int l = node_dof_[i - 1];
+                const double a0 = x[l], a1 = x[l + 1], a2 = x[d], a3 = x[d + 1];
+                yw += m(2, 0) * a0 + m(2, 1) * a1 + m(2, 2) * a2 + m(2, 3) * a3;
+                yt += m(3, 0) * a0 + m(3, 1) * a1 + m(3, 2) * a2 + m(3, 3) * a3;
+            }
+            if (i + 1 < nn) {
+                const int r = node_dof_[i + 1];
+                const double a0 = x[d], a1 = x[d + 1], a2 = x[r], a3 = x[r + 1];
+                yw += m(0, 0) * a0 + m(0, 1) * a1 + m(0, 2) * a2 + m(0, 3) * a3;
+                yt += m(1, 0) * a0 + m(1, 1) * a1 + m(1, 2) * a2 + m(1, 3) * a3;
+            }
+            y[d] += yw;
+            y[d + 1] += yt;
+        }
+    } else {
+        apply_blocks(x, y);
     }
     for (const auto& e : e2_) {
         const double f = e.k * (x[e.d[0]] - x[e.d[1]]);
@@ -42,6 +73,15 @@ void BlockOperator::apply_add(const double* x, double* y) const {
         y[e.d[1]] -= f;
     }
     for (const auto& e : e1_) y[e.d] += e.k * x[e.d];
+}
+
+void BlockOperator::apply_blocks(const double* x, double* y) const {
+    for (const auto& e : e4_) {
+        const Eigen::Matrix4d& m = m4_[e.m];
+        const double x0 = x[e.d[0]], x1 = x[e.d[1]], x2 = x[e.d[2]], x3 = x[e.d[3]];
+        for (int i = 0; i < 4; ++i)
+            y[e.d[i]] += m(i, 0) * x0 + m(i, 1) * x1 + m(i, 2) * x2 + m(i, 3) * x3;
+    }
 }
 
 } // namespace trackdyn::fem

@@ -19,6 +19,7 @@ public:
     int blocks() const { return static_cast<int>(e4_.size() + e2_.size() + e1_.size()); }
 
 private:
+    void apply_blocks(const double* x, double* y) const; // the general 4x4 loop
     struct E4 {
         int d[4];
         int m; // index into m4_
@@ -31,6 +32,10 @@ private:
         int d;
         double k;
     };
+    // When the 4x4 blocks are one matrix on a chain of elements (a uniform rail), the product is
+    // gathered node by node (no scattered stores): node_dof_[i] is node i's first DOF.
+    bool chain_ = false;
+    std::vector<int> node_dof_;
     std::vector<Eigen::Matrix4d> m4_;
     std::vector<E4> e4_;
     std::vector<E2> e2_;

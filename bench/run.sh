@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs trackdyn's benchmark suite and writes the figures as JSON (bench/results.json by default).
+# Build first (the README's build command). Usage: bench/run.sh [OUT.json] [extra benchmark flags]
+# The machine should be otherwise idle: ratios measured in one run are what bench/RESULTS.md reports.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-bench/results.json}
+shift || true
+bin=build/trackdyn_bench
+[ -x "$bin" ] || { echo "bench/run.sh: $bin not found; build first (see README)" >&2; exit 1; }
+"$bin" --benchmark_min_time=0.5 --benchmark_out="$out" --benchmark_out_format=json "$@"
+echo "written: $out" >&2
