@@ -15,6 +15,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 option(TRACKDYN_BUILD_TESTS "Build the Catch2 tests" ${TRACKDYN_TOP_LEVEL})
 option(TRACKDYN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${TRACKDYN_TOP_LEVEL})
+option(TRACKDYN_BUILD_FUZZ "Build only the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TrackdynDeps)
@@ -23,6 +24,16 @@ include(TrackdynDeps)
 add_library(trackdyn_warnings INTERFACE)
 target_compile_options(trackdyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                    -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+
+# A fuzzing build holds the fuzz targets and the readers they exercise, nothing else.
+if(TRACKDYN_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRACKDYN_BUILD_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (scripts/install-fuzz-deps.sh installs it)")
+  endif()
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # Helper: one static library per source folder, sources globbed so that a new file needs no edit here.
 function(trackdyn_folder_library name folder)

@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -101,6 +102,9 @@ double parse_number(const KeySpec& spec, const std::string& text) {
 
 CaseValues CaseValues::load(const std::string& path, const std::vector<std::string>& sets,
                             bool require_all) {
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw CaseError(path + ": not a regular file (expected a case file)");
     std::ifstream in(path);
     if (!in) throw CaseError(path + ": cannot open the case file");
     std::stringstream ss;
@@ -154,6 +158,11 @@ void CaseValues::read(const std::string& text, const std::string& name, int dept
                 (!value.empty() && value[0] == '/') || slash == std::string::npos
                     ? value
                     : name.substr(0, slash + 1) + value;
+            std::error_code ec;
+            // A FIFO or a device (include = /dev/zero) would block or never end.
+            if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+                throw CaseError(origin + ": include = '" + value + "': '" + path +
+                                "' is not a regular file");
             std::ifstream f(path);
             if (!f)
                 throw CaseError(origin + ": include = '" + value + "': cannot open '" + path + "'");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -38,11 +39,32 @@ bool parse_cell(const std::string& s, double& v) {
         return false;
     }
 }
+
+
+std::string read_text_file(const std::string& path) {
+    std::error_code ec;
+    // A FIFO or a device (/dev/zero, /dev/stdin) would block or never end: only plain files.
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw std::runtime_error(path + ": not a regular file");
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw std::runtime_error(path + ": cannot open the file");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
 } // namespace
 
 std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::size_t columns) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot open the file");
+    return parse_numeric_csv(read_text_file(path), path, columns);
+}
+
+geometry::Profile read_profile_csv(const std::string& path, std::size_t min_points) {
+    return parse_profile_csv(read_text_file(path), path, min_points);
+}
+
+std::vector<std::vector<double>> parse_numeric_csv(const std::string& text, const std::string& path,
+                                                   std::size_t columns) {
+    std::istringstream in(text);
     std::vector<std::vector<double>> rows;
     std::string line;
     int lineno = 0;
@@ -89,8 +111,9 @@ std::vector<std::vector<double>> read_numeric_csv(const std::string& path, std::
     return rows;
 }
 
-geometry::Profile read_profile_csv(const std::string& path, std::size_t min_points) {
-    const auto rows = read_numeric_csv(path, 2);
+geometry::Profile parse_profile_csv(const std::string& text, const std::string& path,
+                                    std::size_t min_points) {
+    const auto rows = parse_numeric_csv(text, path, 2);
     geometry::Profile p;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (i > 0 && !(rows[i][0] > rows[i - 1][0])) {

@@ -66,7 +66,7 @@ Quantity parse_term(std::string_view term, std::string_view whole) {
     double power = 1.0;
     if (!exp_text.empty()) {
         auto [p, ec] = std::from_chars(exp_text.data(), exp_text.data() + exp_text.size(), power);
-        if (ec != std::errc() || p != exp_text.data() + exp_text.size())
+        if (ec != std::errc() || p != exp_text.data() + exp_text.size() || !std::isfinite(power))
             throw std::invalid_argument("bad exponent in unit '" + std::string(whole) + "'");
     }
     double factor = 1.0;
@@ -172,6 +172,10 @@ Quantity parse_quantity(std::string_view text) {
         q.dim = plus(q.dim, denom ? scaled(term.dim, -1) : term.dim);
         i = j;
     }
+    // "1e308 GN" or "0 m^1e9" overflow to inf or NaN once scaled: reject what would enter the
+    // model as a non-finite SI value.
+    if (!std::isfinite(q.value))
+        throw std::invalid_argument("'" + std::string(t) + "' is not a finite number in SI units");
     return q;
 }
 

@@ -1,4 +1,8 @@
 # Third-party dependencies, all from Debian 12 packages (scripts/install-deps.sh installs them).
+# A fuzzing build (fuzz/) finds the little it needs itself: no SUNDIALS, no OpenMP.
+if(TRACKDYN_BUILD_FUZZ)
+  return()
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -484,12 +484,7 @@ void Ida::step() {
     }
     ++p.out_steps;
     p.fill_state(tret);
-    if (!p.s.u.allFinite() || !p.s.F.allFinite()) {
-        std::ostringstream msg;
-        msg << "IDASolve: non-finite state at t = " << tret << " s (output step " << p.out_steps
-            << ")";
-        throw DivergenceError(msg.str(), tret, p.out_steps);
-    }
+    check_state(p.s, p.out_steps, "IDA");
 }
 
 std::map<std::string, long> Ida::statistics() const {

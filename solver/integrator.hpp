@@ -22,6 +22,16 @@ private:
     long step_;
 };
 
+// The first quantity of `s` that is non-finite or explodes, as words for a message ("non-finite
+// rail velocity (DOF 12)", "rail displacement 1.3 m exceeds 1 m"); empty when the state is sound.
+// Order: contact force, rail u/v/a, vehicle y/yv/ya, then |u| > max_rail_displacement [m] (a
+// rail that moves a metre has left any physical regime: the run is exploding).
+std::string state_problem(const State& s, double max_rail_displacement = 1.0);
+
+// Throws DivergenceError "<integrator>: the integration diverged at t = T s (step N): <problem>"
+// when state_problem(s) is not empty.
+void check_state(const State& s, long step, const std::string& integrator);
+
 class Integrator {
 public:
     virtual ~Integrator() = default;

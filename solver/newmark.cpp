@@ -171,19 +171,7 @@ void Newmark::step() {
     for (int w = 0; w < W; ++w)
         for (int i = 0; i < 4; ++i) f_prev_[sh[w].dofs[i]] += F[w] * sh[w].n[i];
 
-    if (!s_.u.allFinite() || !F.allFinite() || (nv > 0 && !s_.y.allFinite())) {
-        std::ostringstream msg;
-        msg << "the integration diverged at t = " << t1 << " s (step " << step_ << "): non-finite "
-            << (!F.allFinite() ? "contact force" : "displacement");
-        throw DivergenceError(msg.str(), t1, step_);
-    }
-    const double umax = s_.u.cwiseAbs().maxCoeff();
-    if (umax > 1.0) {
-        std::ostringstream msg;
-        msg << "the integration diverged at t = " << t1 << " s (step " << step_
-            << "): rail displacement " << umax << " m exceeds 1 m";
-        throw DivergenceError(msg.str(), t1, step_);
-    }
+    check_state(s_, step_, "Newmark");
 }
 
 } // namespace trackdyn::solver

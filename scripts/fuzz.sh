@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/) with clang in build-fuzz/ and runs each for SECONDS
+# (default 60) from the seed corpus in fuzz/corpus/. Fails on any crash, sanitizer report, leak,
+# hang (an input slower than 10 s) or out-of-memory (2 GB). Findings land in build-fuzz/findings/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+cmake -S . -B build-fuzz -DTRACKDYN_BUILD_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
+      -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+cmake --build build-fuzz -j2
+mkdir -p build-fuzz/findings
+for t in case_file profile_csv; do
+  work=build-fuzz/corpus-$t
+  mkdir -p "$work"
+  echo "== fuzz_$t for ${seconds} s"
+  # The fresh work folder first: new inputs go there, fuzz/corpus/ (the seeds) stays unchanged.
+  build-fuzz/fuzz/fuzz_$t -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -detect_leaks=1 -print_final_stats=1 -artifact_prefix=build-fuzz/findings/$t- \
+      "$work" fuzz/corpus/$t 2>build-fuzz/fuzz_$t.log \
+    || { tail -60 build-fuzz/fuzz_$t.log; echo "fuzz_$t FAILED (see build-fuzz/findings/)"; exit 1; }
+  grep -E "^(Done|stat::number_of_executed_units)" build-fuzz/fuzz_$t.log || true
+done
