@@ -4,6 +4,7 @@
 #include "fem/closed_forms.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 namespace trackdyn::app {
@@ -90,15 +91,17 @@ int sleeper_index(const std::string& t, int centre, const std::string& where) {
         if (s.empty()) return base;
     }
     std::size_t pos = 0;
-    int v = 0;
+    long v = 0;
     try {
-        v = std::stoi(s, &pos);
+        v = std::stol(s, &pos);
     } catch (const std::exception&) {
         pos = std::string::npos;
     }
+    // "c+2147483647" would overflow int: any index this far out is off every track anyway.
+    if (pos == s.size() && std::abs(v) > 100000000L) pos = std::string::npos;
     if (pos != s.size())
         throw CaseError(where + "'" + t + "' is not a sleeper index (expected N, c, c+N or c-N)");
-    return base + v;
+    return base + static_cast<int>(v);
 }
 
 struct Target {

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <memory>
 #include <numbers>
@@ -557,7 +558,13 @@ void write_run(const RunResult& r, const CaseValues& cv, const std::string& dir)
        << "set ylabel 'contact force [kN]'\nset title 'Wheel-rail contact force'\n"
        << "plot '" << dir << "/" << mark
        << "timeseries.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'wheel 1'\n";
-    plot_png(dir + "/contact_force.png", gp.str());
+    plot_png(dir + "/" + mark + "contact_force.png", gp.str());
+    // The folder shows one run: a partial run removes an earlier run's complete results (they
+    // would look like this run's), a complete run removes an earlier run's PARTIAL_ files.
+    for (const char* f : {"summary.json", "timeseries.csv", "envelope.csv", "contact_force.png"}) {
+        std::error_code ec;
+        std::filesystem::remove(dir + "/" + (r.partial ? "" : "PARTIAL_") + f, ec);
+    }
 }
 
 int cmd_run(const Args& args, std::ostream& out, std::ostream& err) {
@@ -567,8 +574,10 @@ int cmd_run(const Args& args, std::ostream& out, std::ostream& err) {
     print_run(r, cv, out);
     if (!a.out_dir.empty()) {
         write_run(r, cv, a.out_dir);
-        out << "\nwritten: " << a.out_dir
-            << "/{summary.json, timeseries.csv, envelope.csv, case_used.ini, contact_force.png}\n";
+        const std::string m = r.partial ? "PARTIAL_" : "";
+        out << "\nwritten: " << a.out_dir << "/{" << m << "summary.json, " << m
+            << "timeseries.csv, " << m << "envelope.csv, case_used.ini, " << m
+            << "contact_force.png}\n";
     }
     if (r.partial) {
         err << "trackdyn: error: " << r.failure

@@ -40,7 +40,6 @@ bool parse_cell(const std::string& s, double& v) {
     }
 }
 
-
 std::string read_text_file(const std::string& path) {
     std::error_code ec;
     // A FIFO or a device (/dev/zero, /dev/stdin) would block or never end: only plain files.

@@ -11,8 +11,8 @@ namespace trackdyn::app {
 
 // Throws std::runtime_error "FILE:LINE: ..." naming the value and what was expected: a
 // non-numeric or non-finite value, fewer than 2 columns, x not strictly increasing, fewer than
-// `min_points` points (then the message names the file), a file that cannot be opened, or a path that is not a regular file (a FIFO or
-// device would block).
+// `min_points` points (then the message names the file), a file that cannot be opened, or a path
+// that is not a regular file (a FIFO or device would block).
 geometry::Profile read_profile_csv(const std::string& path, std::size_t min_points = 4);
 
 // Generic numeric CSV of at least `columns` columns (same rules); returns rows of values.

@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const auto p = trackdyn::app::parse_profile_csv(text, "fuzz.csv", 2);
         for (std::size_t i = 0; i < p.x.size(); ++i) {
-            const bool ok = std::isfinite(p.x[i]) && std::isfinite(p.z[i]) &&
-                            (i == 0 || p.x[i] > p.x[i - 1]);
+            const bool ok =
+                std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && (i == 0 || p.x[i] > p.x[i - 1]);
             if (!ok) {
                 std::fprintf(stderr, "fuzz_profile_csv: accepted a bad point %zu\n", i);
                 std::abort();

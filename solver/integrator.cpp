@@ -20,9 +20,9 @@ std::string state_problem(const State& s, double max_rail_displacement) {
         const char* name;
         const char* index;
     };
-    const Item items[] = {{&s.F, "contact force", "wheel"},        {&s.u, "rail displacement", "DOF"},
-                          {&s.v, "rail velocity", "DOF"},          {&s.a, "rail acceleration", "DOF"},
-                          {&s.y, "vehicle displacement", "DOF"},   {&s.yv, "vehicle velocity", "DOF"},
+    const Item items[] = {{&s.F, "contact force", "wheel"},      {&s.u, "rail displacement", "DOF"},
+                          {&s.v, "rail velocity", "DOF"},        {&s.a, "rail acceleration", "DOF"},
+                          {&s.y, "vehicle displacement", "DOF"}, {&s.yv, "vehicle velocity", "DOF"},
                           {&s.ya, "vehicle acceleration", "DOF"}};
     std::ostringstream msg;
     for (const auto& it : items) {

@@ -1,0 +1,184 @@
+// Error message paths of the app/ layer that other tests do not reach: each bad input gives one
+// message naming the file/line or key, the value and what was expected, and a non-zero exit code
+// (1: case or run-time error, 2: usage error). scripts/error-coverage.py lists what is covered.
+#include "cli_helpers.hpp"
+
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using Catch::Matchers::Contains;
+using trackdyn::test::run_trackdyn;
+using trackdyn::test::temp_path;
+namespace fs = std::filesystem;
+
+namespace {
+struct Bad {
+    const char* name;
+    std::string args;               // after `trackdyn`
+    int code;                       // expected exit code
+    std::vector<std::string> parts; // pieces of the message
+};
+
+void check(const Bad& b) {
+    const auto r = run_trackdyn(b.args);
+    INFO(b.name << ": trackdyn " << b.args << "\n" << r.output);
+    CHECK(r.code == b.code);
+    CHECK_THAT(r.output, Contains("trackdyn: error:"));
+    for (const auto& p : b.parts) CHECK_THAT(r.output, Contains(p));
+}
+
+fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
+    fs::create_directories(dir);
+    std::ofstream(dir / name) << text;
+    return dir / name;
+}
+
+const std::string nbs = "static cases/paper_nbs.ini ";
+} // namespace
+
+TEST_CASE("non-finite values are rejected wherever a number enters", "[app][errors]") {
+    const Bad bad = GENERATE_COPY(
+        Bad{"nan",
+            nbs + "--set pad.stiffness=nan",
+            1,
+            {"--set pad.stiffness=nan", "'nan' is not a finite number"}},
+        Bad{"inf", nbs + "--set sleeper.mass=inf", 1, {"sleeper.mass", "not a finite number"}},
+        Bad{"-inf", nbs + "--set rail.E=-infGPa", 1, {"rail.E", "not a finite number"}},
+        // Finite as written, infinite once scaled to SI.
+        Bad{"overflow",
+            nbs + "--set pad.stiffness=1e308GN/mm",
+            1,
+            {"pad.stiffness = '1e308GN/mm'", "not a finite number in SI units"}},
+        Bad{"exponent",
+            nbs + "--set pad.stiffness=60kN/mm^nan",
+            1,
+            {"bad exponent in unit", "mm^nan"}},
+        Bad{"0*inf", nbs + "--set pad.stiffness=0GN^400", 1, {"not a finite number in SI units"}});
+    check(bad);
+}
+
+TEST_CASE("case-file structure errors name the file and line", "[app][errors]") {
+    const auto d = temp_path("errors_case");
+    const auto twice =
+        write_file(d, "twice.ini",
+                   "include = " TRACKDYN_SOURCE_DIR "/cases/paper_nbs.ini\n[pad]\nstiffness = "
+                   "60kN/mm\nstiffness = 70kN/mm\n");
+    const auto self = write_file(d, "self.ini", "include = self.ini\n");
+    const auto garbage = write_file(d, "garbage.ini", "# a comment\n[pad]\nthis line is wrong\n");
+    const auto dev = write_file(d, "dev.ini", "include = /dev/zero\n");
+    const Bad bad = GENERATE_COPY(
+        Bad{"twice",
+            "static " + twice.string(),
+            1,
+            {"twice.ini:4", "key 'pad.stiffness' is given twice (first at", "twice.ini:3"}},
+        Bad{"cycle",
+            "static " + self.string(),
+            1,
+            {"self.ini", "includes nested more than 8 deep"}},
+        Bad{"garbage",
+            "static " + garbage.string(),
+            1,
+            {"garbage.ini:3", "expected 'key = value'"}},
+        Bad{"device include",
+            "static " + dev.string(),
+            1,
+            {"dev.ini:1", "include = '/dev/zero'", "is not a regular file"}},
+        Bad{"folder as case",
+            "static " + d.string(),
+            1,
+            {"not a regular file (expected a case file)"}},
+        Bad{"set without =",
+            nbs + "--set pad.stiffness",
+            1,
+            {"--set 'pad.stiffness'", "expected KEY=VALUE"}},
+        Bad{"empty list",
+            nbs + "--set output.sections=",
+            1,
+            {"output.sections = ''", "expected a comma-separated list of a length"}},
+        Bad{"empty text",
+            nbs + "--set profile.file=",
+            1,
+            {"profile.file = ''", "expected a value"}});
+    check(bad);
+    fs::remove_all(d);
+}
+
+TEST_CASE("per-sleeper variation errors name the entry", "[app][errors]") {
+    const Bad bad = GENERATE_COPY(
+        Bad{"index",
+            nbs + "\"--set=track.override=c+x: pad.stiffness = 50kN/mm\"",
+            1,
+            {"track.override = 'c+x: pad.stiffness = 50kN/mm'", "'c+x' is not a sleeper index"}},
+        // Would overflow an int before the off-track check.
+        Bad{"huge index",
+            nbs + "\"--set=track.override=c+2147483647: pad.stiffness = 50kN/mm\"",
+            1,
+            {"'c+2147483647' is not a sleeper index"}},
+        Bad{"override key",
+            nbs + "\"--set=track.override=c: rail.E = 200GPa\"",
+            1,
+            {"track.override", "'rail.E' cannot vary per sleeper (see docs/case-file.md)"}},
+        Bad{"ramp key",
+            nbs + "\"--set=track.ramp=c..c+3: rail.E = 1 -> 2\"",
+            1,
+            {"track.ramp", "'rail.E' cannot vary per sleeper"}},
+        Bad{"ramp rigid",
+            nbs + "\"--set=track.ramp=c..c+3: pad.stiffness = 60kN/mm -> rigid\"",
+            1,
+            {"track.ramp", "a ramp needs finite values"}});
+    check(bad);
+}
+
+TEST_CASE("profile CSV errors name the file and line", "[app][errors]") {
+    const auto d = temp_path("errors_csv");
+    const auto nan = write_file(d, "nan.csv", "x_m,z_m\n0,0\n1,nan\n2,0\n3,0\n");
+    const auto cols = write_file(d, "cols.csv", "x_m,z_m\n0,0\n1\n2,0\n3,0\n");
+    const auto few = write_file(d, "few.csv", "x_m,z_m\n0,0\n1,0\n");
+    const auto word = write_file(d, "word.csv", "x_m,z_m\n0,0\n1,abc\n2,0\n3,0\n");
+    const Bad bad = GENERATE_COPY(
+        Bad{"nan",
+            "geometry chord " + nan.string(),
+            1,
+            {"nan.csv:3", "'nan' in column 2 is not a finite number"}},
+        Bad{"columns",
+            "geometry chord " + cols.string(),
+            1,
+            {"cols.csv:3", "has 1 column(s), expected 2 numbers separated by commas"}},
+        Bad{"few",
+            "geometry chord " + few.string(),
+            1,
+            {"few.csv", "2 profile point(s), at least 4 are needed"}},
+        Bad{"word",
+            "geometry chord " + word.string(),
+            1,
+            {"word.csv:3", "'abc' in column 2 is not a number"}},
+        Bad{"missing",
+            "geometry chord " + (d / "none.csv").string(),
+            1,
+            {"none.csv: cannot open the file"}},
+        Bad{"folder", "geometry chord " + d.string(), 1, {"not a regular file"}});
+    check(bad);
+    fs::remove_all(d);
+}
+
+TEST_CASE("output folder errors and usage errors", "[app][errors]") {
+    const Bad bad = GENERATE_COPY(
+        // A folder below a regular file cannot be created.
+        Bad{"out below a file",
+            nbs + "--out cases/paper_nbs.ini/sub",
+            1,
+            {"cannot create output folder 'cases/paper_nbs.ini/sub'"}},
+        Bad{"no subcommand", "geometry", 2, {"no subcommand given"}},
+        Bad{"chord twice",
+            "geometry transfer --chord 10m --behind 4m --ahead 6m",
+            2,
+            {"give either --chord or --behind and --ahead, not both"}},
+        Bad{"points", "geometry transfer --points 1", 2, {"--points must be at least 2"}},
+        Bad{"half chord",
+            "geometry transfer --behind 4m",
+            2,
+            {"an asymmetric chord needs both --behind and --ahead"}});
+    check(bad);
+}
