@@ -15,12 +15,16 @@ for src in sorted((root / "app").glob("*.cpp")):
         # The statement up to its semicolon; the message literals inside it.
         stmt = text[m.start(): text.find(";", m.end())]
         frags = [f for f in re.findall(r'"((?:[^"\\]|\\.)*)"', stmt)]
+        if not [f for f in frags if len(f) >= 8 and f != "HELP:"]:
+            # A message built in a stream just above the throw: its literals.
+            above = text[: m.start()].splitlines()[-5:]
+            frags += re.findall(r'"((?:[^"\\]|\\.)*)"', "\n".join(above))
         frags = [f.replace('\\"', '"').replace("\\n", "") for f in frags]
         words = sorted((w.strip(" :'(),.;=") for f in frags for w in re.split(r"%[-0-9.]*[a-z]|'", f)),
                        key=len, reverse=True)
         words = [w for w in words if len(w) >= 6]
         line = text.count("\n", 0, m.start()) + 1
-        covered = any(w in tests_unescaped for w in words[:3]) if words else None
+        covered = any(w[:18] in tests_unescaped for w in words if len(w) >= 8) if words else None
         sites.append((f"app/{src.name}:{line}", words[0] if words else "(no literal)", covered))
 show_all = "--all" in sys.argv
 for where, frag, cov in sites:

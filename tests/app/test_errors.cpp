@@ -182,3 +182,75 @@ TEST_CASE("output folder errors and usage errors", "[app][errors]") {
             {"an asymmetric chord needs both --behind and --ahead"}});
     check(bad);
 }
+
+TEST_CASE("receptance input errors name the key", "[app][errors]") {
+    const std::string rc = "receptance cases/receptance_nbs.ini -q ";
+    const Bad bad = GENERATE_COPY(
+        Bad{"first distance",
+            rc + "--set receptance.decay_distances=0.6m,1.2m",
+            1,
+            {"receptance.decay_distances", "expected at least two distances, the first 0"}},
+        Bad{"order",
+            rc + "--set receptance.decay_distances=0,1.2m,0.6m",
+            1,
+            {"receptance.decay_distances",
+             "the distances must increase (1.2 m is followed by 0.6 m)"}},
+        Bad{"off track",
+            rc + "--set track.sleepers=41 --set receptance.decay_distances=0,100m",
+            1,
+            {"receptance.decay_distances", "the point 100 m from the excitation is off the track"}},
+        Bad{"continuous",
+            rc + "--set track.foundation=continuous",
+            1,
+            {"track.foundation", "receptance needs discrete sleepers"}},
+        Bad{"rigid pad",
+            rc + "--set receptance.pads=60kN/mm,rigid",
+            1,
+            {"receptance.pads", "a rigid pad has no receptance to compare"}});
+    check(bad);
+}
+
+TEST_CASE("geometry options: NaN and bad words are rejected", "[app][errors]") {
+    const auto d = temp_path("errors_geo");
+    std::string rows = "x_m,z_m\n";
+    for (int i = 0; i < 400; ++i) rows += std::to_string(0.25 * i) + ",0\n";
+    const auto prof = write_file(d, "p.csv", rows);
+    const auto uneven = write_file(d, "u.csv", "x_m,v_m\n0,0\n1,0\n3,0\n4,0\n5,0\n");
+    const Bad bad =
+        GENERATE_COPY(Bad{"gain nan",
+                          "geometry invert " + prof.string() + " --gain-min nan",
+                          2,
+                          {"--gain-min = nan: expected a value in (0, 2)"}},
+                      Bad{"uneven versine",
+                          "geometry invert " + uneven.string(),
+                          2,
+                          {"u.csv: the versine is not uniformly spaced (resample it)"}},
+                      Bad{"window",
+                          "geometry psd " + prof.string() + " --segment 20m --window flat",
+                          2,
+                          {"--window = 'flat': expected hann or rectangular"}},
+                      Bad{"overlap nan",
+                          "geometry psd " + prof.string() + " --segment 20m --overlap nan",
+                          1,
+                          {"overlap nan"}});
+    check(bad);
+    fs::remove_all(d);
+}
+
+TEST_CASE("write failures name the file and leave no temporary file", "[app][errors]") {
+    // /proc accepts no new files (even for root): the temporary file cannot be created.
+    const auto r1 = run_trackdyn(nbs + "--out /proc");
+    INFO(r1.output);
+    CHECK(r1.code == 1);
+    CHECK_THAT(r1.output, Contains("cannot write '/proc/"));
+    // A folder where summary.json should go: the rename fails, the temporary file is removed.
+    const auto d = temp_path("errors_rename");
+    write_file(d / "summary.json", "keep", "a folder in the way\n");
+    const auto r2 = run_trackdyn(nbs + "--out " + d.string());
+    INFO(r2.output);
+    CHECK(r2.code == 1);
+    CHECK_THAT(r2.output, Contains("cannot rename '") && Contains("summary.json"));
+    for (const auto& e : fs::directory_iterator(d))
+        CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+    fs::remove_all(d);
+}
