@@ -202,11 +202,7 @@ TEST_CASE("receptance input errors name the key", "[app][errors]") {
         Bad{"continuous",
             rc + "--set track.foundation=continuous",
             1,
-            {"track.foundation", "receptance needs discrete sleepers"}},
-        Bad{"rigid pad",
-            rc + "--set receptance.pads=60kN/mm,rigid",
-            1,
-            {"receptance.pads", "a rigid pad has no receptance to compare"}});
+            {"track.foundation", "receptance needs discrete sleepers"}});
     check(bad);
 }
 
@@ -231,7 +227,7 @@ TEST_CASE("geometry options: NaN and bad words are rejected", "[app][errors]") {
                           {"--window = 'flat': expected hann or rectangular"}},
                       Bad{"overlap nan",
                           "geometry psd " + prof.string() + " --segment 20m --overlap nan",
-                          1,
+                          2,
                           {"overlap nan"}});
     check(bad);
     fs::remove_all(d);

@@ -172,7 +172,10 @@ TEST_CASE("the same case gives the same bytes on every run", "[app][robust]") {
 
 TEST_CASE("trackdyn receptance gives the same bytes on 1 and 2 OpenMP threads", "[app][robust]") {
     const auto a = temp_path("omp1"), b = temp_path("omp2");
-    const std::string args = "receptance cases/receptance_nbs.ini -q --out ";
+    // A coarser grid and one pad keep it fast; still many frequencies per thread, so the two
+    // threads interleave their work.
+    const std::string args = "receptance cases/receptance_nbs.ini -q --set "
+                             "receptance.points_per_decade=20 --set receptance.pads=60kN/mm --out ";
     REQUIRE(run_env("OMP_NUM_THREADS=1", args + a.string()) == 0);
     REQUIRE(run_env("OMP_NUM_THREADS=2", args + b.string()) == 0);
     int compared = 0;
