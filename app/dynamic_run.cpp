@@ -555,7 +555,8 @@ void write_run(const RunResult& r, const CaseValues& cv, const std::string& dir)
     std::ostringstream gp;
     gp << "set datafile separator ','\nset grid\nset key top right\n"
        << "set xlabel 'front wheel position from the centre sleeper [m]'\n"
-       << "set ylabel 'contact force [kN]'\nset title 'Wheel-rail contact force'\n"
+       << "set ylabel 'contact force [kN]'\nset title 'Wheel-rail contact force"
+       << (r.partial ? " - PARTIAL: the run stopped early (see PARTIAL_summary.json)" : "") << "'\n"
        << "plot '" << dir << "/" << mark
        << "timeseries.csv' every ::1 using 2:($3/1000) with lines lw 2 title 'wheel 1'\n";
     plot_png(dir + "/" + mark + "contact_force.png", gp.str());

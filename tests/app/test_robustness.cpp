@@ -134,6 +134,7 @@ TEST_CASE("a run killed at random moments never leaves a truncated output", "[ap
         int status = 0;
         ::waitpid(pid, &status, 0);
         if (i == 7) REQUIRE(run_env("", args + d.string()) == 0); // a complete previous run
+        if (!fs::exists(d)) continue; // killed before it made the folder: nothing to check
         for (const auto& n : names) {
             if (!fs::exists(d / n)) continue;
             INFO("kill " << i << ": " << n);
