@@ -212,23 +212,28 @@ TEST_CASE("geometry options: NaN and bad words are rejected", "[app][errors]") {
     for (int i = 0; i < 400; ++i) rows += std::to_string(0.25 * i) + ",0\n";
     const auto prof = write_file(d, "p.csv", rows);
     const auto uneven = write_file(d, "u.csv", "x_m,v_m\n0,0\n1,0\n3,0\n4,0\n5,0\n");
-    const Bad bad =
-        GENERATE_COPY(Bad{"gain nan",
-                          "geometry invert " + prof.string() + " --gain-min nan",
-                          2,
-                          {"--gain-min = nan: expected a value in (0, 2)"}},
-                      Bad{"uneven versine",
-                          "geometry invert " + uneven.string(),
-                          2,
-                          {"u.csv: the versine is not uniformly spaced (resample it)"}},
-                      Bad{"window",
-                          "geometry psd " + prof.string() + " --segment 20m --window flat",
-                          2,
-                          {"--window = 'flat': expected hann or rectangular"}},
-                      Bad{"overlap nan",
-                          "geometry psd " + prof.string() + " --segment 20m --overlap nan",
-                          2,
-                          {"overlap nan"}});
+    const auto psd = write_file(d, "psd.csv", "w,S\n1,1\n0.5,1\n");
+    const Bad bad = GENERATE_COPY(
+        Bad{"gain nan",
+            "geometry invert " + prof.string() + " --gain-min nan",
+            2,
+            {"--gain-min = nan: expected a value in (0, 2)"}},
+        Bad{"uneven versine",
+            "geometry invert " + uneven.string(),
+            2,
+            {"u.csv: the versine is not uniformly spaced (resample it)"}},
+        Bad{"psd table",
+            "geometry synth --psd-csv " + psd.string(),
+            2,
+            {"psd.csv: PSD table: wavenumber 0.5 rad/m at point 2 must be > 0 and increasing"}},
+        Bad{"window",
+            "geometry psd " + prof.string() + " --segment 20m --window flat",
+            2,
+            {"--window = 'flat': expected hann or rectangular"}},
+        Bad{"overlap nan",
+            "geometry psd " + prof.string() + " --segment 20m --overlap nan",
+            2,
+            {"overlap nan"}});
     check(bad);
     fs::remove_all(d);
 }
@@ -249,4 +254,32 @@ TEST_CASE("write failures name the file and leave no temporary file", "[app][err
     for (const auto& e : fs::directory_iterator(d))
         CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
     fs::remove_all(d);
+}
+
+TEST_CASE("model checks that need several keys name the key and the reason", "[app][errors]") {
+    const std::string dyn = "run cases/paper_dynamic.ini -q ";
+    const Bad bad = GENERATE_COPY(
+        Bad{"required for model",
+            dyn + "--set vehicle.model=quarter",
+            1,
+            {"key 'vehicle.primary_stiffness' is required for vehicle.model = quarter"}},
+        Bad{"end distance",
+            dyn + "--set track.sleepers=31",
+            1,
+            {"track.sleepers = '31'", "m (2 pi / beta) from the ends; use more sleepers or auto"}},
+        Bad{"shear without ballast mass",
+            nbs + "--set ballast.shear_stiffness=10kN/mm",
+            1,
+            {"ballast.shear_stiffness = '10kN/mm'",
+             "the shear coupling acts between ballast masses; expected ballast.mass > 0"}},
+        Bad{"sdof without track",
+            "sdof",
+            1,
+            {"required key 'pad.stiffness' is missing",
+             "without a track, give sdof.h_track and sdof.m_track directly"}},
+        Bad{"override value",
+            nbs + "\"--set=track.override=c: pad.stiffness = 5kg\"",
+            1,
+            {"track.override: pad.stiffness = '5kg'", "expected a stiffness [N/m]"}});
+    check(bad);
 }
