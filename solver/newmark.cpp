@@ -295,19 +295,14 @@ void Newmark::step() {
     ++step_;
     prev_shape_ = sh;
 
+    // The quick check folded into the update loop (|u| max, a non-finite sum) costs nothing; only
+    // when it fires does the full scan run, which names the quantity, DOF and value.
     const bool finite = !nonfinite && F.allFinite() && (nv == 0 || s_.y.allFinite());
-    if (!finite) {
-        std::ostringstream msg;
-        msg << "the integration diverged at t = " << t1 << " s (step " << step_ << "): non-finite "
-            << (!F.allFinite()
-                    ? "contact force"
-                    : (nv > 0 && !s_.y.allFinite() ? "vehicle displacement" : "rail displacement"));
-        throw DivergenceError(msg.str(), t1, step_);
-    }
-    if (umax > 1.0) {
-        std::ostringstream msg;
-        msg << "the integration diverged at t = " << t1 << " s (step " << step_
-            << "): rail displacement " << umax << " m exceeds 1 m";
+    if (!finite || umax > 1.0) {
+        check_state(s_, step_, "Newmark");
+        std::ostringstream msg; // check_state found nothing more specific
+        msg << "Newmark: the integration diverged at t = " << t1 << " s (step " << step_
+            << "): rail displacement " << umax << " m";
         throw DivergenceError(msg.str(), t1, step_);
     }
     if (o_.window_shift_at > 0 && m_->wheel_x(0, t1) - origin_ > o_.window_shift_at) shift_window();
