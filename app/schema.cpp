@@ -48,6 +48,30 @@ std::string range_text(const KeySpec& k) {
 }
 } // namespace
 
+KeySpec number_key(std::string key, Dimension d, std::string unit, std::string def, double lo,
+                   bool lo_open, std::string help) {
+    KeySpec k;
+    k.key = std::move(key);
+    k.dim = d;
+    k.unit = std::move(unit);
+    k.def = std::move(def);
+    k.lo = lo;
+    k.lo_open = lo_open;
+    k.help = std::move(help);
+    return k;
+}
+
+KeySpec choice_key(std::string key, std::vector<std::string> choices, std::string def,
+                   std::string help) {
+    KeySpec k;
+    k.key = std::move(key);
+    k.kind = Kind::Choice;
+    k.choices = std::move(choices);
+    k.def = std::move(def);
+    k.help = std::move(help);
+    return k;
+}
+
 // Immutable after static initialisation; nothing runs before main() that reads it.
 const std::vector<KeySpec> g_schema = build_schema();
 

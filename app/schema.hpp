@@ -33,6 +33,12 @@ struct KeySpec {
     std::string help;
 };
 
+// Builders shared by the schema files (app/schema_*.cpp).
+KeySpec number_key(std::string key, Dimension d, std::string unit, std::string def, double lo,
+                   bool lo_open, std::string help);
+KeySpec choice_key(std::string key, std::vector<std::string> choices, std::string def,
+                   std::string help);
+
 const std::vector<KeySpec>& schema();
 const KeySpec* find_key(const std::string& key);
 // The schema key closest to `key` (edit distance), for "did you mean" messages.

@@ -5,18 +5,8 @@
 namespace trackdyn::app {
 
 namespace {
-KeySpec number(std::string key, Dimension d, std::string unit, std::string def, double lo,
-               bool lo_open, std::string help) {
-    KeySpec k;
-    k.key = std::move(key);
-    k.dim = d;
-    k.unit = std::move(unit);
-    k.def = std::move(def);
-    k.lo = lo;
-    k.lo_open = lo_open;
-    k.help = std::move(help);
-    return k;
-}
+// The shared builders of app/schema.hpp.
+const auto number = number_key;
 KeySpec loss_factor(std::string key, std::string what) {
     KeySpec k = number(std::move(key), dim::none, "-", "0", 0, false,
                        "hysteretic loss factor eta of the " + what +

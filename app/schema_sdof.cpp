@@ -5,18 +5,8 @@
 namespace trackdyn::app {
 
 namespace {
-KeySpec num(std::string key, Dimension d, std::string unit, std::string def, double lo,
-            bool lo_open, std::string help) {
-    KeySpec k;
-    k.key = std::move(key);
-    k.dim = d;
-    k.unit = std::move(unit);
-    k.def = std::move(def);
-    k.lo = lo;
-    k.lo_open = lo_open;
-    k.help = std::move(help);
-    return k;
-}
+// The shared builders of app/schema.hpp.
+const auto num = number_key;
 KeySpec list(std::string key, Dimension d, std::string unit, std::string def, double lo,
              bool lo_open, std::string help) {
     KeySpec k =
@@ -24,16 +14,7 @@ KeySpec list(std::string key, Dimension d, std::string unit, std::string def, do
     k.kind = Kind::List;
     return k;
 }
-KeySpec choice(std::string key, std::vector<std::string> choices, std::string def,
-               std::string help) {
-    KeySpec k;
-    k.key = std::move(key);
-    k.kind = Kind::Choice;
-    k.choices = std::move(choices);
-    k.def = std::move(def);
-    k.help = std::move(help);
-    return k;
-}
+const auto choice = choice_key;
 } // namespace
 
 void add_sdof_keys(std::vector<KeySpec>& keys) {

@@ -3,34 +3,15 @@
 namespace trackdyn::app {
 
 namespace {
-KeySpec num(std::string key, Dimension d, std::string unit, std::string def, double lo,
-            bool lo_open, std::string help) {
-    KeySpec k;
-    k.key = std::move(key);
-    k.dim = d;
-    k.unit = std::move(unit);
-    k.def = std::move(def);
-    k.lo = lo;
-    k.lo_open = lo_open;
-    k.help = std::move(help);
-    return k;
-}
+// The shared builders of app/schema.hpp.
+const auto num = number_key;
 KeySpec stiff(std::string key, std::string def, std::string help) {
     KeySpec k =
         num(std::move(key), dim::stiffness, "N/m", std::move(def), 0, true, std::move(help));
     k.rigid_ok = true;
     return k;
 }
-KeySpec choice(std::string key, std::vector<std::string> choices, std::string def,
-               std::string help) {
-    KeySpec k;
-    k.key = std::move(key);
-    k.kind = Kind::Choice;
-    k.choices = std::move(choices);
-    k.def = std::move(def);
-    k.help = std::move(help);
-    return k;
-}
+const auto choice = choice_key;
 KeySpec repeated(std::string key, std::string help) {
     KeySpec k;
     k.key = std::move(key);
