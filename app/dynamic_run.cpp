@@ -327,7 +327,8 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
         }
         const auto st = solver::solve_static(tm, loads);
         for (int j = 0; j < tm.spec().sleepers; ++j)
-            r.seat_static_max = std::max(r.seat_static_max, st.support(j).pad);
+            if (!tm.spec().continuous()) // a continuous foundation has no rail seats
+                r.seat_static_max = std::max(r.seat_static_max, st.support(j).pad);
     }
 
     std::unique_ptr<solver::Integrator> integ;
@@ -426,12 +427,14 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
         for (int j = 0; j < tm.spec().sleepers; ++j) {
             const int jr = route_sleeper(j);
             if (jr < 0 || jr >= s.track.sleepers) continue;
-            const auto f = fem::support_forces(tm, j, st.u, &st.v);
             auto& e = r.envelope[jr];
-            e.pad_max = std::max(e.pad_max, f.pad);
-            e.pad_min = std::min(e.pad_min, f.pad);
-            e.bal_max = std::max(e.bal_max, f.ballast);
-            e.bal_min = std::min(e.bal_min, f.ballast);
+            if (!tm.spec().continuous()) { // a continuous foundation has no rail seats
+                const auto f = fem::support_forces(tm, j, st.u, &st.v);
+                e.pad_max = std::max(e.pad_max, f.pad);
+                e.pad_min = std::min(e.pad_min, f.pad);
+                e.bal_max = std::max(e.bal_max, f.ballast);
+                e.bal_min = std::min(e.bal_min, f.ballast);
+            }
             const double w = st.u[tm.w_dof(tm.sleeper_node(j))];
             e.w_max = std::max(e.w_max, w);
             e.w_min = std::min(e.w_min, w);
@@ -457,7 +460,7 @@ RunResult run_dynamic(const CaseValues& cv, std::ostream* progress) {
         }
         for (int j : out_sl) {
             const int jm = j - route_sleeper(0);
-            if (jm < 0 || jm >= tm.spec().sleepers) {
+            if (jm < 0 || jm >= tm.spec().sleepers || tm.spec().continuous()) {
                 row.push_back(nan);
                 row.push_back(nan);
                 continue;

@@ -197,6 +197,7 @@ SupportForces support_forces(const TrackModel& model, int sleeper, const Eigen::
     const auto& st = model.spec().supports.at(sleeper);
     const int r = model.w_dof(model.sleeper_node(sleeper));
     const int sl = model.sleeper_dof(sleeper), b = model.ballast_dof(sleeper);
+    if (sl < 0) throw std::logic_error("support_forces: a continuous foundation has no rail seats");
     auto rel = [](const Eigen::VectorXd& x, int a, int c) { return x[a] - (c >= 0 ? x[c] : 0.0); };
     SupportForces f;
     f.pad = st.upper_k() * rel(u, r, sl);
