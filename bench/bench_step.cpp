@@ -123,20 +123,6 @@ void BM_FloorBanded(benchmark::State& st) {
     per_dof(st, A.rows());
 }
 
-// The right-hand side product of a step: y = M x + C z on the band.
-void BM_RhsProduct(benchmark::State& st) {
-    Case c(st.range(0), Veh::Force);
-    const auto& s = c.model.system();
-    const int p = td::solver::half_bandwidth(s.M + s.C + s.K);
-    td::solver::BandedSym M(s.M, p), C(s.C, p);
-    Eigen::VectorXd x = Eigen::VectorXd::Ones(s.M.rows()), z = x, y = x;
-    for (auto _ : st) {
-        td::solver::BandedSym::multiply2(M, x.data(), C, z.data(), y.data());
-        benchmark::DoNotOptimize(y.data());
-    }
-    per_dof(st, s.M.rows());
-}
-
 void BM_Assembly(benchmark::State& st) {
     Case c(st.range(0), Veh::Force);
     for (auto _ : st) {
@@ -165,8 +151,17 @@ template <Veh V> void BM_Step(benchmark::State& st) {
     td::solver::NewmarkOptions o;
     o.dt = 3.5e-5;
     td::solver::Newmark nm(c.model, o);
-    nm.start(td::solver::static_equilibrium(c.model, 0));
-    for (auto _ : st) nm.step();
+    const auto s0 = td::solver::static_equilibrium(c.model, 0);
+    nm.start(s0);
+    const double end = c.track.spec().length() - 10; // restart before the front wheel runs off
+    for (auto _ : st) {
+        nm.step();
+        if (c.model.wheel_x(0, nm.state().t) > end) {
+            st.PauseTiming();
+            nm.start(s0);
+            st.ResumeTiming();
+        }
+    }
     per_dof(st, c.track.dofs());
 }
 
@@ -223,8 +218,16 @@ void BM_Route(benchmark::State& st) {
         o.window_shift_at = x0 + 0.6;
     }
     td::solver::Newmark nm(model, o);
-    nm.start(td::solver::static_equilibrium(model, 0, 0));
-    for (auto _ : st) nm.step();
+    const auto s0 = td::solver::static_equilibrium(model, 0, 0);
+    nm.start(s0);
+    for (auto _ : st) {
+        nm.step();
+        if (model.wheel_x(0, nm.state().t) > L - 10) { // a full model's route ends
+            st.PauseTiming();
+            nm.start(s0);
+            st.ResumeTiming();
+        }
+    }
     const double n = track.dofs();
     st.counters["dofs"] = n;
     // Banded factor (p + 1 per row), state and work vectors (about 10), influence columns (16).
@@ -278,7 +281,6 @@ void BM_Throughput(benchmark::State& st) {
 #define SIZES Arg(2000)->Arg(20000)->Arg(200000)->Unit(benchmark::kMicrosecond)
 BENCHMARK(BM_Floor)->SIZES;
 BENCHMARK(BM_FloorBanded)->SIZES;
-BENCHMARK(BM_RhsProduct)->SIZES;
 BENCHMARK(BM_Assembly)->SIZES;
 BENCHMARK(BM_Factorisation)->SIZES;
 BENCHMARK(BM_Step<Veh::Force>)->Name("BM_Step/force")->SIZES;

@@ -219,30 +219,4 @@ void BandedSym::multiply(const double* x, double* y) const {
     }
 }
 
-void BandedSym::multiply2(const BandedSym& A, const double* x, const BandedSym& B, const double* z,
-                          double* y) {
-    if (A.n_ != B.n_ || A.p_ != B.p_) throw std::logic_error("BandedSym::multiply2: shapes differ");
-    const int n = A.n_, p = A.p_, w = 2 * p + 1;
-    // Rows that touch the ends, with bounds; the interior rows without.
-    auto edge = [&](int i) {
-        const double* a = &A.row_[static_cast<std::size_t>(i) * w];
-        const double* b = &B.row_[static_cast<std::size_t>(i) * w];
-        const int k0 = std::max(0, p - i), k1 = std::min(w, n - i + p);
-        double s = 0;
-        for (int k = k0; k < k1; ++k) s += a[k] * x[i - p + k] + b[k] * z[i - p + k];
-        y[i] = s;
-    };
-    for (int i = 0; i < std::min(p, n); ++i) edge(i);
-    for (int i = p; i < n - p; ++i) {
-        const double* a = &A.row_[static_cast<std::size_t>(i) * w];
-        const double* b = &B.row_[static_cast<std::size_t>(i) * w];
-        const double* xi = x + i - p;
-        const double* zi = z + i - p;
-        double s = 0;
-        for (int k = 0; k < w; ++k) s += a[k] * xi[k] + b[k] * zi[k];
-        y[i] = s;
-    }
-    for (int i = std::max(p, n - p); i < n; ++i) edge(i);
-}
-
 } // namespace trackdyn::solver

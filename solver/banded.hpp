@@ -53,9 +53,6 @@ public:
     BandedSym(const Eigen::SparseMatrix<double>& A, int p);
     // y = A x
     void multiply(const double* x, double* y) const;
-    // y = A x + B z with B of the same band (fused: one pass over both).
-    static void multiply2(const BandedSym& A, const double* x, const BandedSym& B, const double* z,
-                          double* y);
     int size() const { return n_; }
     int half_width() const { return p_; }
     // Row i is rows()[i*(2p+1) .. i*(2p+1)+2p]: A(i, i-p .. i+p), zero-padded at the ends.

@@ -94,7 +94,7 @@ int Newmark::column(int dof) {
         lo_[slot] = lo;
         hi_[slot] = hi;
     }
-    last_use_[slot] = step_ + 1;
+    last_use_[slot] = ++use_clock_; // never reset, so that start() cannot confuse the LRU order
     return slot;
 }
 

@@ -73,6 +73,7 @@ private:
     std::unordered_map<int, int> slot_of_;
     std::vector<int> dof_of_slot_;
     std::vector<long> last_use_;
+    long use_clock_ = 0;
     std::vector<int> lo_, hi_; // a column's entries outside [lo, hi) are below round-off
     Eigen::MatrixXd columns_;
     int bay_dofs_ = 0;

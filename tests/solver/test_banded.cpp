@@ -56,9 +56,8 @@ TEST_CASE("banded symmetric products equal the sparse products", "[solver][bande
     Eigen::VectorXd y(x.size());
     M.multiply(x.data(), y.data());
     CHECK((y - sys.M * x).norm() <= 1e-13 * (sys.M * x).norm()); // same sums, reordered
-    solver::BandedSym::multiply2(M, x.data(), C, z.data(), y.data());
-    const Eigen::VectorXd ref = sys.M * x + sys.C * z;
-    CHECK((y - ref).norm() <= 1e-13 * ref.norm());
+    C.multiply(z.data(), y.data());
+    CHECK((y - sys.C * z).norm() <= 1e-13 * (sys.C * z).norm());
 }
 
 TEST_CASE("banded LDL^T refuses a matrix that is not positive definite", "[solver][banded]") {
