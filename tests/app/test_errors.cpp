@@ -283,3 +283,28 @@ TEST_CASE("model checks that need several keys name the key and the reason", "[a
             {"track.override: pad.stiffness = '5kg'", "expected a stiffness [N/m]"}});
     check(bad);
 }
+
+TEST_CASE("a failing gnuplot is reported with the plot's name and leaves no temporary file",
+          "[app][errors]") {
+    // A stand-in gnuplot first on PATH that fails as a broken installation would.
+    const auto bin = trackdyn::test::temp_path("fake_gnuplot");
+    std::filesystem::create_directories(bin);
+    {
+        std::ofstream f(bin / "gnuplot");
+        f << "#!/bin/sh\ncat >/dev/null\nexit 1\n";
+    }
+    std::filesystem::permissions(bin / "gnuplot", std::filesystem::perms::owner_all);
+    const auto out = trackdyn::test::temp_path("fake_gnuplot_out");
+    const auto r = trackdyn::test::run_trackdyn("static cases/paper_nbs.ini --out " + out.string(),
+                                                "PATH='" + bin.string() + "':\"$PATH\" ");
+    CHECK(r.code != 0);
+    CHECK_THAT(r.output, Catch::Contains("gnuplot failed while drawing"));
+    CHECK_THAT(r.output, Catch::Contains("deflection.png"));
+    bool tmp_left = false;
+    if (std::filesystem::exists(out))
+        for (const auto& e : std::filesystem::directory_iterator(out))
+            tmp_left = tmp_left || e.path().string().find(".tmp.") != std::string::npos;
+    CHECK(!tmp_left);
+    std::filesystem::remove_all(bin);
+    std::filesystem::remove_all(out);
+}
