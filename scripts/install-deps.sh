@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages trackdyn needs, and only those that are missing.
 # Idempotent and quiet when everything is present. Needs root (or sudo) when it has work to do.
+# Usage: scripts/install-deps.sh [--only PACKAGE...]  (--only: just those, e.g. the fuzz tools)
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,10 @@ packages=(
   gnuplot-nox            # plots (PNG/SVG)
   libopenmpi-dev openmpi-bin    # MPI for trackdyn sweep across ranks (optional at build time)
 )
+if [ "${1:-}" = "--only" ]; then
+  shift
+  packages=("$@")
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -24,7 +29,7 @@ for p in "${packages[@]}"; do
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 
-echo "install-deps: installing ${missing[*]}" >&2
+echo "$(basename "$0"): installing ${missing[*]}" >&2
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
