@@ -2,6 +2,7 @@
 // forms computed here: Kenney's moving load on a Winkler beam, a single mass over a cosine dip,
 // the velocity jump at a dipped joint (P2), the energy balance of an undamped run and the static
 // start. References: ../shared/reference/verification.md sections 2, 4, 5.
+#include "../sample_car.hpp"
 #include "fem/track.hpp"
 #include "geometry/defects.hpp"
 #include "solver/coupled.hpp"
@@ -393,18 +394,7 @@ TEST_CASE("energy balance of an undamped run over a dip", "[solver][dynamics][en
 
 TEST_CASE("on a perfect track the start is the static wheel load", "[solver][dynamics]") {
     const fem::TrackModel tm(discrete_track(81, true));
-    vehicle::HalfCar h;
-    h.m_body = 16000;
-    h.I_body = 5.5e5;
-    h.m_bogie = 1300;
-    h.I_bogie = 900;
-    h.m_wheel = 900;
-    h.k1 = 0.6e6;
-    h.c1 = 2e3;
-    h.k2 = 0.2e6;
-    h.c2 = 1e3;
-    h.bogie_distance = 19;
-    h.wheelbase = 2.56;
+    const vehicle::HalfCar h = test::sample_car();
     struct Named {
         const char* name;
         vehicle::Vehicle v;

@@ -1,6 +1,7 @@
 // Vehicle models (vehicle/vehicle.hpp) and contact laws (vehicle/contact.hpp): static wheel loads
 // against statics done by hand, wheel positions of half cars and trains, Hertz against
 // verification.md section 5.
+#include "../sample_car.hpp"
 #include "vehicle/contact.hpp"
 #include "vehicle/vehicle.hpp"
 
@@ -12,22 +13,7 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-// A Manchester-benchmark-like passenger car per rail (the numbers only need to be plausible).
-HalfCar sample_car() {
-    HalfCar h;
-    h.m_body = 16000;
-    h.I_body = 5.5e5;
-    h.m_bogie = 1300;
-    h.I_bogie = 900;
-    h.m_wheel = 900;
-    h.k1 = 0.6e6;
-    h.c1 = 2e3;
-    h.k2 = 0.2e6;
-    h.c2 = 1e3;
-    h.bogie_distance = 19;
-    h.wheelbase = 2.56;
-    return h;
-}
+using trackdyn::test::sample_car;
 } // namespace
 
 TEST_CASE("simple vehicles: static wheel loads", "[vehicle]") {
