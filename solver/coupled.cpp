@@ -179,9 +179,82 @@ State moving_start(const CoupledModel& m, double t, double origin) {
     return moving_start(m, StiffnessFactor(m.system().K), t, origin);
 }
 
-State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t, double origin) {
-    State s =
-        m.pads() ? static_equilibrium_pads(m, t, origin) : static_equilibrium(m, stiff, t, origin);
+namespace {
+
+// The vehicle's part of the moving start (see moving_start): each wheel moves with the rail top
+// under it, the other DOFs follow the wheels quasi-statically, and the acceleration is the one the
+// forces give.
+void follow_contact(const CoupledModel& m, double t, double origin, State& s) {
+    const auto& veh = m.vehicle();
+    const auto& tr = m.track();
+    const int nv = veh.dofs, W = m.wheels();
+    if (nv == 0) return;
+    const double V = m.speed();
+    // The height of the contact reference at x with the track frozen in its state at t and each
+    // wheel's force held: the rail under the point, its element's own bending and the
+    // irregularity, Z(x) = N(x)^T u + c(x) F + r(x) (positive down).
+    std::vector<bool> is_wheel(static_cast<std::size_t>(nv), false);
+    Eigen::VectorXd yv = Eigen::VectorXd::Zero(nv);
+    for (int w = 0; w < W; ++w) {
+        if (m.is_force(w)) continue;
+        const int dof = veh.wheels[w].dof;
+        is_wheel[static_cast<std::size_t>(dof)] = true;
+        const double xw = m.wheel_x(w, t), x = xw - origin;
+        const auto p = tr.locate(x);
+        const auto d = tr.element_dofs(p.element);
+        const auto nw = tr.shape(p);
+        const auto nx = fem::shape_w_dx(p.xi, tr.element_length(), tr.shear_phi());
+        double rail = 0; // d/dt N(x_w(t))^T u(t) = N^T v + V N'^T u
+        for (int i = 0; i < 4; ++i) rail += nw[i] * s.v[d[i]] + V * nx[i] * s.u[d[i]];
+        // The local bending and the irregularity by a forward difference: the slope the wheel
+        // runs onto (a defect's or a profile's slope may jump at x_w). 1 um: the truncation error
+        // (1 um / 2) r'' is 1e-8 of the slope on the shortest waves of interest (0.05 m), the
+        // round-off 1e-16 r / 1 um is far below it.
+        const double hx = 1e-6;
+        double dc = 0;
+        if (x + hx <= tr.spec().length()) {
+            const auto q = tr.locate(x + hx);
+            dc = (tr.local_bending_w(q, x + hx, 1.0) - tr.local_bending_w(p, x, 1.0)) / hx;
+        }
+        const auto& irr = m.irregularity();
+        const double dr = (irr.at(xw + hx) - irr.at(xw)) / hx;
+        yv[dof] = rail + V * (dc * s.F[w] + dr);
+    }
+    // The other DOFs (bogie and car body bounce and pitch) follow the wheels as the static
+    // equilibrium does: K_ff yv_f = -K_fw yv_w, so that no suspension spring changes its force.
+    std::vector<int> fr;
+    for (int i = 0; i < nv; ++i)
+        if (!is_wheel[static_cast<std::size_t>(i)]) fr.push_back(i);
+    if (!fr.empty()) {
+        const int nf = static_cast<int>(fr.size());
+        Eigen::MatrixXd Kff(nf, nf);
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nf);
+        for (int i = 0; i < nf; ++i) {
+            for (int j = 0; j < nf; ++j) Kff(i, j) = veh.K(fr[i], fr[j]);
+            for (int j = 0; j < nv; ++j)
+                if (is_wheel[static_cast<std::size_t>(j)]) rhs[i] -= veh.K(fr[i], j) * yv[j];
+        }
+        Eigen::FullPivLU<Eigen::MatrixXd> lu(Kff);
+        if (lu.isInvertible()) {
+            const Eigen::VectorXd vf = lu.solve(rhs);
+            for (int i = 0; i < nf; ++i) yv[fr[i]] = vf[i];
+        }
+    }
+    // The consistent acceleration: Mv ya = g - E F - Cv yv - Kv y.
+    Eigen::VectorXd load = veh.gravity - veh.C * yv - veh.K * s.y;
+    for (int w = 0; w < W; ++w)
+        if (!m.is_force(w)) load[veh.wheels[w].dof] -= s.F[w];
+    Eigen::FullPivLU<Eigen::MatrixXd> mass(veh.M);
+    if (!mass.isInvertible()) return;
+    const Eigen::VectorXd ya = mass.solve(load);
+    if (!yv.allFinite() || !ya.allFinite()) return;
+    s.yv = yv;
+    s.ya = ya;
+}
+
+// The track's part of the moving start.
+void track_start(const CoupledModel& m, const StiffnessFactor& stiff, double t, double origin,
+                 State& s) {
     const auto& tr = m.track();
     using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower,
                                        Eigen::NaturalOrdering<int>>;
@@ -204,7 +277,7 @@ State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t
         for (int k = 0; k < sys.M.outerSize(); ++k)
             for (Eigen::SparseMatrix<double>::InnerIterator it(sys.M, k); it; ++it) {
                 if (of[it.row()] < 0 || of[it.col()] < 0) {
-                    if (it.value() != 0) return s; // a row with mass off its diagonal only
+                    if (it.value() != 0) return; // a row with mass off its diagonal only
                     continue;
                 }
                 tr_m.emplace_back(of[it.row()], of[it.col()], it.value());
@@ -212,7 +285,7 @@ State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t
         Mm.setFromTriplets(tr_m.begin(), tr_m.end());
     }
     const Ldlt mass(Mm);
-    if (mass.info() != Eigen::Success || (mass.vectorD().array() <= 0).any()) return s;
+    if (mass.info() != Eigen::Success || (mass.vectorD().array() <= 0).any()) return;
     Eigen::VectorXd f = Eigen::VectorXd::Zero(n), fx = Eigen::VectorXd::Zero(n);
     for (int w = 0; w < m.wheels(); ++w) {
         const auto p = tr.locate(m.wheel_x(w, t) - origin);
@@ -252,7 +325,7 @@ State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t
         Cq.setFromTriplets(cq.begin(), cq.end());
         const Ldlt damp(Cq);
         // An undamped massless DOF has no velocity of its own: start from rest.
-        if (damp.info() != Eigen::Success || (damp.vectorD().array() <= 0).any()) return s;
+        if (damp.info() != Eigen::Success || (damp.vectorD().array() <= 0).any()) return;
         const Eigen::VectorXd vq = damp.solve(rhs);
         for (int i = 0; i < nq; ++i) s.v[mless[i]] = vq[i];
     }
@@ -264,6 +337,15 @@ State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t
     s.a = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < nm; ++i) s.a[massive[i]] = am[i];
     if (!s.v.allFinite() || !s.a.allFinite()) s.v = s.a = Eigen::VectorXd::Zero(n);
+}
+
+} // namespace
+
+State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t, double origin) {
+    State s =
+        m.pads() ? static_equilibrium_pads(m, t, origin) : static_equilibrium(m, stiff, t, origin);
+    track_start(m, stiff, t, origin, s);
+    follow_contact(m, t, origin, s);
     return s;
 }
 
