@@ -95,10 +95,15 @@ State static_equilibrium(const CoupledModel& m, const StiffnessFactor& K, double
 // V K^-1 sum_w F_w N_w'(x_w), and the acceleration is the consistent one, M a = sum_w F_w N_w -
 // C v - K u. Starting at rest instead (v = 0) leaves the rail ahead of the wheel still where the
 // moving field has it sinking, which launches free bending waves (docs/dynamics.md, "Start").
-// The vehicle starts at rest. Massless DOFs (internal nodes of viscoelastic layers) take the
-// velocity their own row C v + K u = 0 gives, and no acceleration; when that row has no damping
-// v stays 0 everywhere. With nonlinear pads (CoupledModel::pads) the equilibrium is
-// static_equilibrium_pads and the pads' correction forces are part of the acceleration's load.
+// Each wheel moves with its contact point: its velocity is the rail's under it (N^T v + V N'^T u
+// and the loaded element's own bending) plus V r'(x_w), the irregularity's forward slope, so the
+// penetration's rate is zero; the other vehicle DOFs follow the wheels as the static equilibrium
+// does (K_ff yv_f = -K_fw yv_w) and the vehicle's acceleration is the consistent one,
+// Mv ya = g - E F - Cv yv - Kv y (docs/dynamics.md, "Start and settling"). Massless DOFs (internal
+// nodes of viscoelastic layers) take the velocity their own row C v + K u = 0 gives, and no
+// acceleration; when that row has no damping v stays 0 everywhere. With nonlinear pads
+// (CoupledModel::pads) the equilibrium is static_equilibrium_pads and the pads' correction forces
+// are part of the acceleration's load.
 State moving_start(const CoupledModel& m, double t = 0, double origin = 0);
 // The same with the factor of m.system().K given: the same bits, without factorising K again.
 State moving_start(const CoupledModel& m, const StiffnessFactor& K, double t, double origin);

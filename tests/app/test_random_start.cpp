@@ -1,8 +1,8 @@
 // The start of a run on a random profile (docs/dynamics.md, "Start and settling"): the wheel starts
 // moving with the profile under it, so the first metres carry no start transient and the run's
 // largest contact force comes from the track, not from the start. With the wheel starting at
-// rest, 7 of these 10 seeds had their largest force in the first 0.2 m (117.6 to 121.4 kN
-// against 116 to 117 kN over the rest of the run).
+// rest, 7 of these 10 seeds had their largest force in the first 0.2 m (up to 121.4 kN against
+// 116 to 117 kN over the rest of the run).
 #include "cli_helpers.hpp"
 
 #include <algorithm>
