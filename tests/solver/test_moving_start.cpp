@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 using namespace trackdyn;
@@ -125,4 +126,27 @@ TEST_CASE("moving start on a constant gradient: a half car with Hertz wheels fol
     // contact deflection, up to 0.15 N on the 1.5e9 N/m Hertz spring; 1e-5 of the load bounds it
     // (the start at rest rings by 55 kN here).
     CHECK(worst < 1e-5 * P.minCoeff());
+}
+
+TEST_CASE("moving start inside a cosine dip: the wheel moves at V r'(x_w)",
+          "[solver][dynamics][start]") {
+    // r = (a/2)(1 - cos(2 pi (x - x0) / lambda)), the wheel an eighth of the dip in at t = 0:
+    // r' = (a/2)(2 pi / lambda) sin(pi / 4).
+    const double m = 1000, k = 1e8, V = 20, a = 2e-3, lambda = 10, x0 = 1.0;
+    const fem::TrackModel tm(rigid_track(6));
+    vehicle::ContactLaw law;
+    law.kind = vehicle::ContactLaw::Kind::Linear;
+    law.k_lin = k;
+    geometry::Irregularity irr;
+    irr.dips.push_back({x0, lambda, a});
+    const double xw = x0 + lambda / 8;
+    const solver::CoupledModel model(tm, vehicle::unsprung_mass(m, 0), law, irr, V, xw);
+    const solver::State s0 = solver::moving_start(model);
+    const double slope = a / 2 * (2 * std::numbers::pi / lambda) * std::sin(std::numbers::pi / 4);
+    // The forward difference over 1 um: truncation (1 um / 2) r'' / r' = 3e-7; the rail's own
+    // motion ~1e-10 m/s against V r' = 9e-3 m/s.
+    CHECK_THAT(s0.yv[0], WithinRel(V * slope, 1e-6));
+    // The static equilibrium stands on the dip: the wheel is r(x_w) plus its penetration down.
+    const double r = a / 2 * (1 - std::cos(std::numbers::pi / 4));
+    CHECK_THAT(s0.y[0] - s0.delta[0], WithinAbs(r, 1e-9)); // the rigid rail's 2e-10 m deflection
 }
