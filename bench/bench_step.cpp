@@ -172,16 +172,16 @@ void BM_Factorisation(benchmark::State& st) {
 // deflection decays into subnormal numbers far from the wheel, restarted from it every 1,000 steps
 // (35 ms, 1.9 m of travel) so that every figure averages the same first steps of a run, whatever
 // the number of iterations. range(1): flush-to-zero on (1, the default) or off (0, IEEE
-// subnormals).
+// subnormals). Newmark's own banded order (the SPIKE order, NewmarkOptions::banded_order) unless
+// Twisted: BM_StepTwisted, the twisted order's step, for the comparison in bench/RESULTS.md.
 constexpr long restart_every = 1000;
 
-template <Veh V, td::solver::BandedLDLT::Order O = td::solver::BandedLDLT::Order::Twisted>
-void BM_Step(benchmark::State& st) {
+template <Veh V, bool Twisted = false> void BM_Step(benchmark::State& st) {
     Case c(st.range(0), V);
     td::solver::NewmarkOptions o;
     o.dt = 3.5e-5;
     o.flush_denormals = st.range(1) != 0;
-    o.banded_order = O;
+    if (Twisted) o.banded_order = td::solver::BandedLDLT::Order::Twisted;
     td::solver::Newmark nm(c.model, o);
     const auto s0 = td::solver::static_equilibrium(c.model, 0);
     nm.start(s0);
@@ -424,9 +424,7 @@ BENCHMARK(BM_Factorisation)->SIZES;
 BENCHMARK(BM_Step<Veh::Force>)->Name("BM_Step/force")->STEP_SIZES(1);
 BENCHMARK(BM_Step<Veh::Hertz>)->Name("BM_Step/hertz")->STEP_SIZES(1);
 BENCHMARK(BM_Step<Veh::Hertz>)->Name("BM_Step/hertz")->STEP_SIZES(0);
-BENCHMARK(BM_Step<Veh::Hertz, td::solver::BandedLDLT::Order::Spike>)
-    ->Name("BM_StepSpike/hertz")
-    ->STEP_SIZES(1);
+BENCHMARK(BM_Step<Veh::Hertz, true>)->Name("BM_StepTwisted/hertz")->STEP_SIZES(1);
 BENCHMARK(BM_Step<Veh::HalfCar>)->Name("BM_Step/halfcar")->STEP_SIZES(1);
 // The size of ROSE's 7,011-DOF half-car case, for the comparison in bench/RESULTS.md.
 BENCHMARK(BM_Step<Veh::HalfCar>)
