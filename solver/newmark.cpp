@@ -104,6 +104,14 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     last_use_.assign(slots, -1);
     lo_.assign(slots, 0);
     hi_.assign(slots, 0);
+    sh_.resize(W);
+    slot_.resize(W);
+    for (Eigen::VectorXd* x : {&F_, &d0_, &R_, &slope_, &dF_, &negR_, &Ft_, &Rt_, &st_, &dwork_})
+        x->resize(W);
+    D_.resize(W, W);
+    J_.resize(W, W);
+    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(W);
+    for (Eigen::VectorXd* x : {&y0_, &rv_, &vtmp_, &vtmp2_, &y1_, &ya1_}) x->resize(nv);
 
     if (o_.window_shift_at > 0 && model.pads())
         throw std::invalid_argument("a moving window does not model nonlinear pads (their "
@@ -212,8 +220,8 @@ void Newmark::step() {
     Eigen::VectorXd& x0_ = r_;
 
     // The contact points at n+1 and the influence columns of their DOFs.
-    std::vector<CoupledModel::Shape> sh(W);
-    std::vector<std::array<int, 4>> slot(W);
+    std::vector<CoupledModel::Shape>& sh = sh_;
+    std::vector<std::array<int, 4>>& slot = slot_;
     for (int w = 0; w < W; ++w) {
         sh[w] = m_->shape(w, t1, origin_);
         for (int i = 0; i < 4; ++i) slot[w][i] = column(sh[w].dofs[i]);
@@ -238,28 +246,36 @@ void Newmark::step() {
         }
         return c;
     };
-    Eigen::VectorXd F = s_.F;
+    Eigen::VectorXd& F = F_;
+    F = s_.F;
     // Moving forces are part of x0.
     for (int w = 0; w < W; ++w)
         if (m_->is_force(w))
             for (int j = 0; j < 4; ++j) fold(g1 * F[w] * sh[w].n[j], slot[w][j], x0_.data());
 
-    // Vehicle right-hand side without the contact forces at n+1.
-    Eigen::VectorXd y0;
+    // Vehicle right-hand side without the contact forces at n+1 (the same expressions as one
+    // Eigen statement would evaluate, into the workspaces: rv = gravity + M (c0 y + c2 yv + c3 ya)
+    // + (1+al) C (c1 y - b1 yv - b2 ya) [+ al (C yv + K y + f_n)]).
+    Eigen::VectorXd& y0 = y0_;
     if (nv > 0) {
-        Eigen::VectorXd rv = veh.gravity + veh.M * (c0 * s_.y + c2 * s_.yv + c3 * s_.ya) +
-                             g1 * veh.C * (c1 * s_.y - b1 * s_.yv - b2 * s_.ya);
+        vtmp_ = c0 * s_.y + c2 * s_.yv + c3 * s_.ya;
+        vtmp2_ = c1 * s_.y - b1 * s_.yv - b2 * s_.ya;
+        rv_.noalias() = veh.gravity + veh.M * vtmp_ + g1 * veh.C * vtmp2_;
         if (al != 0) {
-            rv += al * (veh.C * s_.yv + veh.K * s_.y);
+            vtmp_.noalias() = veh.C * s_.yv;
+            vtmp2_.noalias() = veh.K * s_.y;
+            rv_ += al * (vtmp_ + vtmp2_);
             for (int w = 0; w < W; ++w)
-                if (!m_->is_force(w)) rv[veh.wheels[w].dof] += al * s_.F[w];
+                if (!m_->is_force(w)) rv_[veh.wheels[w].dof] += al * s_.F[w];
         }
-        y0 = vehicle_inv_ * rv;
+        y0.noalias() = vehicle_inv_ * rv_;
     }
 
     // delta = d0 + D F over the contact wheels.
-    Eigen::VectorXd d0 = Eigen::VectorXd::Zero(W);
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(W, W);
+    Eigen::VectorXd& d0 = d0_;
+    Eigen::MatrixXd& D = D_;
+    d0.setZero();
+    D.setZero();
     for (int w = 0; w < W; ++w) {
         if (m_->is_force(w)) continue;
         const int dof = veh.wheels[w].dof;
@@ -271,45 +287,79 @@ void Newmark::step() {
     // Nonlinear pads: their correction forces and the contact forces in one Newton; then the
     // contact Newton below starts converged.
     if (m_->pads()) pad_newton_total_ += pad_newton(sh, slot, D, t1, d0, F);
-    // Newton with backtracking on |R|: R(F) = F - h(d0 + D F).
-    auto residual = [&](const Eigen::VectorXd& f, Eigen::VectorXd& R, Eigen::VectorXd& slope) {
-        const Eigen::VectorXd d = d0 + D * f;
-        for (int w = 0; w < W; ++w) {
-            if (m_->is_force(w)) {
-                R[w] = 0;
-                slope[w] = 0;
-                continue;
-            }
-            const auto h = vehicle::contact(m_->law(), d[w]);
-            R[w] = f[w] - h.force;
-            slope[w] = h.slope;
-        }
-    };
-    Eigen::VectorXd R(W), slope(W);
-    residual(F, R, slope);
     int it = 0;
     const double tol = o_.newton_tol * force_scale_;
-    while (R.cwiseAbs().maxCoeff() > tol) {
-        if (++it > o_.newton_max) {
-            std::ostringstream msg;
-            msg << "contact Newton iteration did not converge at t = " << t1 << " s (step "
-                << step_ + 1 << "): contact force residual " << R.cwiseAbs().maxCoeff() << " N";
-            throw DivergenceError(msg.str(), t1, step_ + 1);
+    auto no_convergence = [&](double res) {
+        std::ostringstream msg;
+        msg << "contact Newton iteration did not converge at t = " << t1 << " s (step " << step_ + 1
+            << "): contact force residual " << res << " N";
+        throw DivergenceError(msg.str(), t1, step_ + 1);
+    };
+    if (W == 1) {
+        // One wheel: the Newton below on scalars, the same operations (a 1 x 1 LU solve is the
+        // division, |R| the norm).
+        if (!m_->is_force(0)) {
+            const double dd0 = d0[0], Dd = D(0, 0);
+            double f = F[0];
+            auto h = vehicle::contact(m_->law(), dd0 + Dd * f);
+            double R = f - h.force, sl = h.slope;
+            while (std::abs(R) > tol) {
+                if (++it > o_.newton_max) no_convergence(std::abs(R));
+                const double J = 1 - sl * Dd;
+                const double dF = -R / J;
+                double lam = 1;
+                const double r0 = std::sqrt(R * R);
+                double Ft = f, Rt = R, st = sl;
+                for (int ls = 0; ls < 30; ++ls, lam *= 0.5) {
+                    Ft = f + lam * dF;
+                    h = vehicle::contact(m_->law(), dd0 + Dd * Ft);
+                    Rt = Ft - h.force;
+                    st = h.slope;
+                    if (std::sqrt(Rt * Rt) < (1 - 1e-4 * lam) * r0) break;
+                }
+                f = Ft;
+                R = Rt;
+                sl = st;
+            }
+            F[0] = f;
         }
-        Eigen::MatrixXd J = Eigen::MatrixXd::Identity(W, W);
-        for (int w = 0; w < W; ++w)
-            if (!m_->is_force(w)) J.row(w) -= slope[w] * D.row(w);
-        const Eigen::VectorXd dF = J.partialPivLu().solve(-R);
-        double lam = 1, r0 = R.norm();
-        Eigen::VectorXd Ft, Rt(W), st(W);
-        for (int ls = 0; ls < 30; ++ls, lam *= 0.5) {
-            Ft = F + lam * dF;
-            residual(Ft, Rt, st);
-            if (Rt.norm() < (1 - 1e-4 * lam) * r0) break;
+    } else {
+        // Newton with backtracking on |R|: R(F) = F - h(d0 + D F).
+        auto residual = [&](const Eigen::VectorXd& f, Eigen::VectorXd& R, Eigen::VectorXd& slope) {
+            dwork_.noalias() = d0 + D * f;
+            for (int w = 0; w < W; ++w) {
+                if (m_->is_force(w)) {
+                    R[w] = 0;
+                    slope[w] = 0;
+                    continue;
+                }
+                const auto h = vehicle::contact(m_->law(), dwork_[w]);
+                R[w] = f[w] - h.force;
+                slope[w] = h.slope;
+            }
+        };
+        Eigen::VectorXd& R = R_;
+        Eigen::VectorXd& slope = slope_;
+        residual(F, R, slope);
+        while (R.cwiseAbs().maxCoeff() > tol) {
+            if (++it > o_.newton_max) no_convergence(R.cwiseAbs().maxCoeff());
+            Eigen::MatrixXd& J = J_;
+            J.setIdentity();
+            for (int w = 0; w < W; ++w)
+                if (!m_->is_force(w)) J.row(w) -= slope[w] * D.row(w);
+            lu_.compute(J);
+            negR_ = -R;
+            dF_.noalias() = lu_.solve(negR_);
+            double lam = 1, r0 = R.norm();
+            for (int ls = 0; ls < 30; ++ls, lam *= 0.5) {
+                Ft_ = F + lam * dF_;
+                residual(Ft_, Rt_, st_);
+                if (Rt_.norm() < (1 - 1e-4 * lam) * r0) break;
+            }
+            F = Ft_;
+            R = Rt_;
+            slope = st_;
         }
-        F = Ft;
-        R = Rt;
-        slope = st;
     }
     newton_last_ = it;
     newton_total_ += it;
@@ -331,16 +381,17 @@ void Newmark::step() {
         nonfinite = !std::isfinite(usum);
     }
     if (nv > 0) {
-        Eigen::VectorXd y1 = y0;
+        Eigen::VectorXd& y1 = y1_;
+        y1 = y0;
         for (int w = 0; w < W; ++w)
             if (!m_->is_force(w)) y1 += g1 * F[w] * Y_.col(w);
-        const Eigen::VectorXd ya1 = c0 * (y1 - s_.y) - c2 * s_.yv - c3 * s_.ya;
-        s_.yv += o_.dt * ((1 - o_.gamma) * s_.ya + o_.gamma * ya1);
-        s_.ya = ya1;
+        ya1_ = c0 * (y1 - s_.y) - c2 * s_.yv - c3 * s_.ya;
+        s_.yv += o_.dt * ((1 - o_.gamma) * s_.ya + o_.gamma * ya1_);
+        s_.ya = ya1_;
         s_.y = y1;
     }
-    const Eigen::VectorXd d = d0 + D * F;
-    for (int w = 0; w < W; ++w) s_.delta[w] = m_->is_force(w) ? 0.0 : d[w];
+    dwork_.noalias() = d0 + D * F;
+    for (int w = 0; w < W; ++w) s_.delta[w] = m_->is_force(w) ? 0.0 : dwork_[w];
     s_.F = F;
     s_.t = t1;
     ++step_;

@@ -18,6 +18,7 @@
 #include "solver/integrator.hpp"
 #include "solver/newmark_scheme.hpp"
 
+#include <Eigen/LU>
 #include <unordered_map>
 
 namespace trackdyn::solver {
@@ -112,6 +113,15 @@ private:
     std::vector<int> pad_zone_; // the sleepers whose correction forces were solved last step
     Eigen::VectorXd pad_g_;     // and those forces [N]
     long pad_newton_total_ = 0;
+    // Per-step workspaces, sized once in the constructor (a step allocates nothing): the contact
+    // points and their influence slots at n+1, the contact forces, the penetration's affine map
+    // d0 + D F, the Newton residual, slopes and Jacobian with its LU, the vehicle's vectors.
+    std::vector<CoupledModel::Shape> sh_;
+    std::vector<std::array<int, 4>> slot_;
+    Eigen::VectorXd F_, d0_, R_, slope_, dF_, negR_, Ft_, Rt_, st_, dwork_;
+    Eigen::MatrixXd D_, J_;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+    Eigen::VectorXd y0_, rv_, vtmp_, vtmp2_, y1_, ya1_;
 };
 
 } // namespace trackdyn::solver
