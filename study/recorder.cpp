@@ -1,5 +1,6 @@
 #include "study/recorder.hpp"
 
+#include "fem/simd.hpp"
 #include "study/build_track.hpp"
 
 #include <algorithm>
@@ -24,6 +25,99 @@ std::string number_text(double x) {
     std::ostringstream n;
     n << x;
     return n.str();
+}
+
+// The arrays of the Kelvin seats (Recorder::s_rail_ and the others) and the two end-force rows of
+// the rail element's K, M and C that the moment at a seat uses.
+struct SeatView {
+    const int *rail, *sleeper, *top, *below, *d0, *d1, *d2, *d3;
+    const double *uk, *uc, *lk, *lc, *sx;
+};
+struct MomentRows {
+    double k[2][4], m[2][4], c[2][4];
+};
+
+// The rail-seat and ballast forces, the rail deflection and the rail moment at sleepers lo to
+// lo + n - 1 of the model, without the wheels' own terms in a loaded element: the arithmetic of
+// Recorder::update_sleeper and Recorder::seat_moment, term for term and in the same order, so
+// every value is the same to the bit. One pass over arrays, so that the compiler can run it four
+// sleepers at a time (its AVX2 version).
+template <bool Damped>
+TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& r, int lo, int n,
+                                           const double* u, const double* v, const double* a,
+                                           double* pad, double* bal, double* w, double* M) {
+    auto dot = [](const double* m, const double* x, int e0, int e1, int e2, int e3) {
+        double q = m[0] * x[e0];
+        q = m[1] * x[e1] + q;
+        q = m[2] * x[e2] + q;
+        return m[3] * x[e3] + q;
+    };
+    for (int i = 0; i < n; ++i) {
+        const int j = lo + i;
+        const int ra = s.rail[j], sl = s.sleeper[j], tp = s.top[j], bl = s.below[j];
+        pad[i] = s.uk[j] * (u[ra] - u[sl]) + s.uc[j] * (v[ra] - v[sl]);
+        const int b = bl >= 0 ? bl : 0; // below -1: the ground, at rest
+        const double ub = bl >= 0 ? u[b] : 0.0, vb = bl >= 0 ? v[b] : 0.0;
+        bal[i] = s.lk[j] * (u[tp] - ub) + s.lc[j] * (v[tp] - vb);
+        w[i] = u[ra];
+        const int e0 = s.d0[j], e1 = s.d1[j], e2 = s.d2[j], e3 = s.d3[j];
+        double q1 = dot(r.k[1], u, e0, e1, e2, e3) + dot(r.m[1], a, e0, e1, e2, e3);
+        if constexpr (Damped) q1 = q1 + dot(r.c[1], v, e0, e1, e2, e3);
+        // The moment M + q1 - q0 sx with M = 0 (no wheel in the element). At a seat on a node
+        // (sx = 0, most seats) q0 sx is a signed zero when q0 is finite, and (0 + q1) minus a
+        // zero is 0 + q1 to the bit. q0 is finite: the integrators stop a run whose state is not
+        // finite or whose rail displacement exceeds its bound (solver::check_state) before it is
+        // recorded. q0 is still formed off a node, and when q1 is not finite.
+        double q0sx = 0;
+        if (s.sx[j] != 0 || !(std::abs(q1) <= std::numeric_limits<double>::max())) {
+            double q0 = dot(r.k[0], u, e0, e1, e2, e3) + dot(r.m[0], a, e0, e1, e2, e3);
+            if constexpr (Damped) q0 = q0 + dot(r.c[0], v, e0, e1, e2, e3);
+            q0sx = q0 * s.sx[j];
+        }
+        const double M0 = 0;
+        M[i] = M0 + q1 - q0sx;
+    }
+}
+
+// Each field's envelope at route sleepers jr .. jr + n - 1 (fields in the order of
+// RunResult::Env) against this step's values.
+TRACKDYN_SIMD_INLINE void envelope_body(double* const* env, int jr, int n, const double* pad,
+                                        const double* bal, const double* w, const double* M) {
+    double *pmax = env[0] + jr, *pmin = env[1] + jr, *bmax = env[2] + jr, *bmin = env[3] + jr;
+    double *wmax = env[4] + jr, *wmin = env[5] + jr, *mmax = env[6] + jr, *mmin = env[7] + jr;
+#pragma GCC ivdep
+    for (int i = 0; i < n; ++i) {
+        pmax[i] = std::max(pmax[i], pad[i]);
+        pmin[i] = std::min(pmin[i], pad[i]);
+        bmax[i] = std::max(bmax[i], bal[i]);
+        bmin[i] = std::min(bmin[i], bal[i]);
+        wmax[i] = std::max(wmax[i], w[i]);
+        wmin[i] = std::min(wmin[i], w[i]);
+        mmax[i] = std::max(mmax[i], M[i]);
+        mmin[i] = std::min(mmin[i], M[i]);
+    }
+}
+
+void seat_values_baseline(bool damped, const SeatView& s, const MomentRows& r, int lo, int n,
+                          const double* u, const double* v, const double* a, double* pad,
+                          double* bal, double* w, double* M) {
+    damped ? seat_values_body<true>(s, r, lo, n, u, v, a, pad, bal, w, M)
+           : seat_values_body<false>(s, r, lo, n, u, v, a, pad, bal, w, M);
+}
+TRACKDYN_SIMD_AVX2 void seat_values_avx2(bool damped, const SeatView& s, const MomentRows& r,
+                                         int lo, int n, const double* u, const double* v,
+                                         const double* a, double* pad, double* bal, double* w,
+                                         double* M) {
+    damped ? seat_values_body<true>(s, r, lo, n, u, v, a, pad, bal, w, M)
+           : seat_values_body<false>(s, r, lo, n, u, v, a, pad, bal, w, M);
+}
+void envelope_baseline(double* const* env, int jr, int n, const double* pad, const double* bal,
+                       const double* w, const double* M) {
+    envelope_body(env, jr, n, pad, bal, w, M);
+}
+TRACKDYN_SIMD_AVX2 void envelope_avx2(double* const* env, int jr, int n, const double* pad,
+                                      const double* bal, const double* w, const double* M) {
+    envelope_body(env, jr, n, pad, bal, w, M);
 }
 
 // The larger and smaller of two envelopes, quantity by quantity.
@@ -52,6 +146,8 @@ Recorder::Recorder(const Case& c, const RunSetup& s, const fem::TrackModel& tm,
     set_near_range(s, mode);
     const int W = model.wheels();
     r.envelope.assign(s.track.sleepers, {});
+    for (std::size_t f = 0; f < env_.size(); ++f)
+        env_[f].assign(r.envelope.size(), f % 2 == 0 ? -1e300 : 1e300);
     r.F_max.assign(W, -1e300);
     r.F_min.assign(W, 1e300);
     env_before_ = r.envelope;
@@ -114,6 +210,35 @@ void Recorder::set_near_range(const RunSetup& s, Recording mode) {
             st.lower_c = co.lower_c;
         }
         seats_.push_back(st);
+    }
+    kelvin_ = !seats_.empty() && std::all_of(seats_.begin(), seats_.end(), [](const Seat& st) {
+        return st.forces && !st.general;
+    });
+    if (kelvin_) {
+        for (const auto& st : seats_) {
+            s_rail_.push_back(st.rail);
+            s_sleeper_.push_back(st.sleeper);
+            s_top_.push_back(st.top);
+            s_below_.push_back(st.below);
+            s_d0_.push_back(st.d[0]);
+            s_d1_.push_back(st.d[1]);
+            s_d2_.push_back(st.d[2]);
+            s_d3_.push_back(st.d[3]);
+            s_uk_.push_back(st.upper_k);
+            s_uc_.push_back(st.upper_c);
+            s_lk_.push_back(st.lower_k);
+            s_lc_.push_back(st.lower_c);
+            s_sx_.push_back(st.sx);
+        }
+        // The seats in element order (their x grows with j): a count per element, then sums.
+        seat_first_.assign(static_cast<std::size_t>(tm_.elements()) + 1, 0);
+        for (const auto& st : seats_) ++seat_first_[static_cast<std::size_t>(st.p.element) + 1];
+        for (std::size_t e = 1; e < seat_first_.size(); ++e) seat_first_[e] += seat_first_[e - 1];
+        const std::size_t n = seats_.size();
+        now_pad_.assign(n, 0.0);
+        now_bal_.assign(n, 0.0);
+        now_w_.assign(n, 0.0);
+        now_M_.assign(n, 0.0);
     }
     double k = sp.continuous_k;
     if (!sp.continuous()) {
@@ -204,7 +329,10 @@ double Recorder::moment_at(const solver::State& st, const fem::RailPoint& p) con
 // Rail deflection at x: the nodal interpolation plus the loaded element's own bending under the
 // wheels standing on it (fem::TrackModel::local_bending_w), as the integrators see it.
 double Recorder::deflection(const Instant& in, double x) const {
-    const auto p = tm_.locate(x);
+    return deflection_at(in, tm_.locate(x));
+}
+
+double Recorder::deflection_at(const Instant& in, const fem::RailPoint& p) const {
     const auto d = tm_.element_dofs(p.element);
     const auto n = tm_.shape(p);
     double w = 0;
@@ -372,8 +500,22 @@ bool Recorder::unsettled(const Instant& in, long k) {
 }
 
 void Recorder::reset_maxima() {
-    for (std::size_t j = 0; j < r_.envelope.size(); ++j) merge(env_before_[j], r_.envelope[j]);
-    r_.envelope.assign(r_.envelope.size(), {});
+    // Only the sleepers updated since the last restart differ from the unset +-1e300.
+    for (int j = touched_lo_; j <= touched_hi_; ++j) {
+        const auto js = static_cast<std::size_t>(j);
+        auto& b = env_before_[js];
+        b.pad_max = std::max(b.pad_max, env_[0][js]);
+        b.pad_min = std::min(b.pad_min, env_[1][js]);
+        b.bal_max = std::max(b.bal_max, env_[2][js]);
+        b.bal_min = std::min(b.bal_min, env_[3][js]);
+        b.w_max = std::max(b.w_max, env_[4][js]);
+        b.w_min = std::min(b.w_min, env_[5][js]);
+        b.M_max = std::max(b.M_max, env_[6][js]);
+        b.M_min = std::min(b.M_min, env_[7][js]);
+        for (std::size_t f = 0; f < env_.size(); ++f) env_[f][js] = f % 2 == 0 ? -1e300 : 1e300;
+    }
+    touched_lo_ = 0;
+    touched_hi_ = -1;
     r_.F_max.assign(r_.F_max.size(), -1e300);
     r_.F_min.assign(r_.F_min.size(), 1e300);
     r_.w_wheel_max = -1e300;
@@ -422,15 +564,60 @@ void Recorder::update_sleeper(const Instant& in, int j, int jr) {
     }
     now.w_max = now.w_min = u[s.rail];
     now.M_max = now.M_min = seat_moment(in.st, s);
-    auto& e = r_.envelope[static_cast<std::size_t>(jr)];
-    e.pad_max = std::max(e.pad_max, now.pad_max);
-    e.pad_min = std::min(e.pad_min, now.pad_min);
-    e.bal_max = std::max(e.bal_max, now.bal_max);
-    e.bal_min = std::min(e.bal_min, now.bal_min);
-    e.w_max = std::max(e.w_max, now.w_max);
-    e.w_min = std::min(e.w_min, now.w_min);
-    e.M_max = std::max(e.M_max, now.M_max);
-    e.M_min = std::min(e.M_min, now.M_min);
+    const auto k = static_cast<std::size_t>(jr);
+    env_[0][k] = std::max(env_[0][k], now.pad_max);
+    env_[1][k] = std::min(env_[1][k], now.pad_min);
+    env_[2][k] = std::max(env_[2][k], now.bal_max);
+    env_[3][k] = std::min(env_[3][k], now.bal_min);
+    env_[4][k] = std::max(env_[4][k], now.w_max);
+    env_[5][k] = std::min(env_[5][k], now.w_min);
+    env_[6][k] = std::max(env_[6][k], now.M_max);
+    env_[7][k] = std::min(env_[7][k], now.M_min);
+}
+
+void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
+    lo = std::max(lo, -shift); // the route's sleepers only (a moving window's may lie beyond)
+    hi = std::min(hi, s_.track.sleepers - 1 - shift);
+    if (lo > hi) return;
+    if (touched_hi_ < touched_lo_) {
+        touched_lo_ = lo + shift;
+        touched_hi_ = hi + shift;
+    } else {
+        touched_lo_ = std::min(touched_lo_, lo + shift);
+        touched_hi_ = std::max(touched_hi_, hi + shift);
+    }
+    if (!kelvin_) {
+        for (int j = lo; j <= hi; ++j) update_sleeper(in, j, j + shift);
+        return;
+    }
+    const SeatView sv{s_rail_.data(), s_sleeper_.data(), s_top_.data(), s_below_.data(),
+                      s_d0_.data(),   s_d1_.data(),      s_d2_.data(),  s_d3_.data(),
+                      s_uk_.data(),   s_uc_.data(),      s_lk_.data(),  s_lc_.data(),
+                      s_sx_.data()};
+    MomentRows mr{};
+    for (int i = 0; i < 2; ++i)
+        for (int c = 0; c < 4; ++c) {
+            mr.k[i][c] = ke_(i, c);
+            mr.m[i][c] = me_(i, c);
+            mr.c[i][c] = ce_(i, c);
+        }
+    const int n = hi - lo + 1;
+    const bool avx2 = fem::simd::current() == fem::simd::Isa::Avx2;
+    const double *u = in.st.u.data(), *v = in.st.v.data(), *a = in.st.a.data();
+    (avx2 ? seat_values_avx2 : seat_values_baseline)(rail_damped_, sv, mr, lo, n, u, v, a,
+                                                     now_pad_.data(), now_bal_.data(),
+                                                     now_w_.data(), now_M_.data());
+    // A sleeper whose moment lies in a loaded element: seat_moment with the wheels' terms.
+    for (const auto& l : located_) {
+        const auto e = static_cast<std::size_t>(l.p.element);
+        for (int j = std::max(lo, seat_first_[e]); j < std::min(hi + 1, seat_first_[e + 1]); ++j)
+            now_M_[static_cast<std::size_t>(j - lo)] =
+                seat_moment(in.st, seats_[static_cast<std::size_t>(j)]);
+    }
+    double* env[8];
+    for (std::size_t f = 0; f < env_.size(); ++f) env[f] = env_[f].data();
+    (avx2 ? envelope_avx2 : envelope_baseline)(env, lo + shift, n, now_pad_.data(), now_bal_.data(),
+                                               now_w_.data(), now_M_.data());
 }
 
 void Recorder::near_ranges() {
@@ -454,17 +641,12 @@ void Recorder::near_ranges() {
 
 void Recorder::update_envelopes(const Instant& in, bool full) {
     const int shift = static_cast<int>(std::lround(in.origin / s_.track.spacing));
-    auto visit = [&](int j) {
-        const int jr = j + shift;
-        if (jr >= 0 && jr < s_.track.sleepers) update_sleeper(in, j, jr);
-    };
     if (full) {
-        for (int j = 0; j < tm_.spec().sleepers; ++j) visit(j);
+        update_range(in, 0, tm_.spec().sleepers - 1, shift);
         return;
     }
     near_ranges();
-    for (const auto& [lo, hi] : ranges_)
-        for (int j = lo; j <= hi; ++j) visit(j);
+    for (const auto& [lo, hi] : ranges_) update_range(in, lo, hi, shift);
 }
 
 void Recorder::record(const solver::State& st, long k, double origin) {
@@ -473,9 +655,9 @@ void Recorder::record(const solver::State& st, long k, double origin) {
     const bool reset = r_.settling_checked && unsettled(in, k);
     if (reset) reset_maxima();
     update_contact(st);
-    for (const auto& [xl, P] : loads_)
-        if (xl >= 0 && xl <= Lm_) {
-            const double w = deflection(in, xl);
+    for (std::size_t i = 0; i < loads_.size(); ++i)
+        if (const double xl = loads_[i].first; xl >= 0 && xl <= Lm_) {
+            const double w = deflection_at(in, located_[i].p); // where locate_loads found it
             r_.w_wheel_max = std::max(r_.w_wheel_max, w);
             w_wheel_all_ = std::max(w_wheel_all_, w);
         }
@@ -550,6 +732,17 @@ void Recorder::finish(const solver::State& st) {
                  r_.settling_check_end - r_.settling_time >= bay * (1 - 1e-9) &&
                  st.t >= r_.settling_check_end * (1 - 1e-12);
     r_.settling_distance = s_.speed * r_.settling_time;
+    for (std::size_t j = 0; j < r_.envelope.size(); ++j) {
+        auto& e = r_.envelope[j];
+        e.pad_max = env_[0][j];
+        e.pad_min = env_[1][j];
+        e.bal_max = env_[2][j];
+        e.bal_min = env_[3][j];
+        e.w_max = env_[4][j];
+        e.w_min = env_[5][j];
+        e.M_max = env_[6][j];
+        e.M_min = env_[7][j];
+    }
     if (!r_.settled) { // not settled before the defect: the maxima of the whole run
         for (std::size_t j = 0; j < r_.envelope.size(); ++j) merge(r_.envelope[j], env_before_[j]);
         r_.F_max = fmax_all_;

@@ -46,6 +46,9 @@ private:
     void set_near_range(const RunSetup& s, Recording mode);
     // The per-sleeper envelopes: at the sleepers near a wheel (near_ of it), or at all (full).
     void update_envelopes(const Instant& in, bool full);
+    // Sleepers lo..hi of the model (route sleepers lo + shift..hi + shift): with Kelvin seats in
+    // one pass over the seat arrays (seat_values), otherwise one by one (update_sleeper).
+    void update_range(const Instant& in, int lo, int hi, int shift);
     void update_sleeper(const Instant& in, int j, int jr);
     // The sleepers of the model within near_ of a wheel, as merged index ranges.
     void near_ranges();
@@ -63,6 +66,7 @@ private:
     double moment(const solver::State& st, double x) const;
     double moment_at(const solver::State& st, const fem::RailPoint& p) const;
     double deflection(const Instant& in, double x) const;
+    double deflection_at(const Instant& in, const fem::RailPoint& p) const;
 
     const RunSetup& s_;
     const fem::TrackModel& tm_;
@@ -107,6 +111,23 @@ private:
     };
     std::vector<Seat> seats_;
     double seat_moment(const solver::State& st, const Seat& s) const;
+    // The same per sleeper as arrays, for one pass over a range of sleepers when every seat is a
+    // pair of Kelvin elements (forces && !general): rail, sleeper, top, below, element DOFs
+    // (d0..d3), the Kelvin coefficients and the moment's offset. seat_first_[e] to
+    // seat_first_[e + 1]: the sleepers whose moment lies in rail element e (a wheel on that
+    // element adds its terms: seat_moment).
+    bool kelvin_ = false;
+    std::vector<int> s_rail_, s_sleeper_, s_top_, s_below_, s_d0_, s_d1_, s_d2_, s_d3_;
+    std::vector<double> s_uk_, s_uc_, s_lk_, s_lc_, s_sx_;
+    std::vector<int> seat_first_;
+    // This step's values over a range (pad, ballast, deflection, moment).
+    std::vector<double> now_pad_, now_bal_, now_w_, now_M_;
+    // The envelopes since the last restart of the maxima, one array per field in the order of
+    // RunResult::Env (pad max, min, ballast max, min, deflection max, min, moment max, min), per
+    // route sleeper; finish() writes them to RunResult::envelope. Route sleepers touched since the
+    // last restart: touched_lo_ to touched_hi_.
+    std::array<std::vector<double>, 8> env_;
+    int touched_lo_ = 0, touched_hi_ = -1;
     // The envelopes near the wheels at every step, everywhere every coarse_ steps
     // (docs/dynamics.md, "What a run records at every step").
     bool everything_ = false;
