@@ -1,6 +1,7 @@
 // The recorder updates the per-sleeper envelopes near the wheels at every step and everywhere else
 // at a coarse interval (docs/dynamics.md, "What a run records at every step"). These tests run each
 // case twice, recording near the wheels and recording everything at every step, and compare.
+#include "fem/simd.hpp"
 #include "input/case.hpp"
 #include "input/case_file.hpp"
 #include "study/build_track.hpp"
@@ -173,4 +174,84 @@ TEST_CASE("recording near the wheels: sleepers no wheel comes near are still rec
         }
     }
     CHECK(far >= 8); // sleepers -30 to -21 of the centre sleeper
+}
+
+namespace {
+
+// The envelopes over the instants the maxima run over: from the last restart of the maxima on when
+// the run settled (RunResult::settled), else all.
+bool counts(const study::RunResult& r, double t) {
+    return !r.settled || t >= r.settling_time;
+}
+
+} // namespace
+
+TEST_CASE("recording everything: the envelopes are the extremes of the per-step snapshots",
+          "[study]") {
+    // The snapshots compute each sleeper's forces with solver::support_forces and the rail moment
+    // with the general element formula, independently of the envelopes' per-sleeper pass.
+    const auto c = load("paper_dynamic.ini", {"run.after=4m"});
+    const double dt = study::setup_run(c).dt;
+    const auto r = study::run_dynamic(c, {}, dt, study::Recording::everything);
+    REQUIRE_FALSE(r.partial);
+    REQUIRE(r.snapshots.size() == static_cast<std::size_t>(r.steps + 1));
+    const std::size_t n = r.envelope.size();
+    std::vector<study::RunResult::Env> e(n);
+    double m_peak = 0;
+    int counted = 0;
+    for (const auto& sn : r.snapshots) {
+        if (!counts(r, sn.t)) continue;
+        ++counted;
+        const int epb = r.setup.track.elements_per_bay;
+        for (std::size_t j = 0; j < n; ++j) {
+            auto& x = e[j];
+            const double M = sn.rail_M[j * static_cast<std::size_t>(epb)];
+            x.pad_max = std::max(x.pad_max, sn.seat_force[j]);
+            x.pad_min = std::min(x.pad_min, sn.seat_force[j]);
+            x.bal_max = std::max(x.bal_max, sn.ballast_force[j]);
+            x.bal_min = std::min(x.bal_min, sn.ballast_force[j]);
+            x.w_max = std::max(x.w_max, sn.rail_seat_w[j]);
+            x.w_min = std::min(x.w_min, sn.rail_seat_w[j]);
+            x.M_max = std::max(x.M_max, M);
+            x.M_min = std::min(x.M_min, M);
+            m_peak = std::max(m_peak, std::abs(M));
+        }
+    }
+    CHECK(counted > 1000);
+    REQUIRE(m_peak > 1e3); // a response to compare: the wheel's moment is tens of kN m
+    for (std::size_t j = 0; j < n; ++j) {
+        const auto a = fields(r.envelope[j]), b = fields(e[j]);
+        // forces and deflection: the same Kelvin terms and rail DOF, bit for bit
+        for (std::size_t f = 0; f < 6; ++f) CHECK(same(a[f], b[f]));
+        // the moment: the seat's point and the rail node's may differ by one rounding of x
+        // (sleeper index x spacing against node index x element length), 1e-16 m, and the
+        // element's sums by the order of 8 terms: 1e-9 of the peak bounds both
+        for (std::size_t f = 6; f < 8; ++f) CHECK(std::abs(a[f] - b[f]) <= 1e-9 * m_peak);
+    }
+}
+
+TEST_CASE("recording near the wheels: the AVX2 and baseline passes give the same bits", "[study]") {
+    namespace simd = fem::simd;
+    if (!simd::supported(simd::Isa::Avx2)) {
+        WARN("no AVX2 on this CPU: only the baseline pass runs");
+        return;
+    }
+    // A damped rail: the moment's C v terms too.
+    const auto c =
+        load("paper_dynamic.ini", {"rail.damping_mass=2", "rail.damping_stiffness=1e-5"});
+    struct Restore {
+        simd::Isa saved = simd::current();
+        ~Restore() { simd::force(saved); }
+    } restore;
+    simd::force(simd::Isa::Baseline);
+    const auto base = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
+    simd::force(simd::Isa::Avx2);
+    const auto avx2 = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
+    REQUIRE(base.envelope.size() == avx2.envelope.size());
+    int differing = 0;
+    for (std::size_t j = 0; j < base.envelope.size(); ++j) {
+        const auto a = fields(base.envelope[j]), b = fields(avx2.envelope[j]);
+        for (std::size_t f = 0; f < 8; ++f) differing += !same(a[f], b[f]);
+    }
+    CHECK(differing == 0);
 }
