@@ -28,10 +28,12 @@ std::string number_text(double x) {
 }
 
 // The arrays of the Kelvin seats (Recorder::s_rail_ and the others) and the two end-force rows of
-// the rail element's K, M and C that the moment at a seat uses.
+// the rail element's K, M and C that the moment at a seat uses. An element's DOFs are w, theta of
+// its first node (d0, d0 + 1) and of its second (d2, d2 + 1).
 struct SeatView {
-    const int *rail, *sleeper, *top, *below, *d0, *d1, *d2, *d3;
+    const int *rail, *sleeper, *top, *below, *d0, *d2;
     const double *uk, *uc, *lk, *lc, *sx;
+    double uk0, uc0, lk0, lc0; // every seat's coefficients when they are all the same
 };
 struct MomentRows {
     double k[2][4], m[2][4], c[2][4];
@@ -40,29 +42,33 @@ struct MomentRows {
 // The rail-seat and ballast forces, the rail deflection and the rail moment at sleepers lo to
 // lo + n - 1 of the model, without the wheels' own terms in a loaded element: the arithmetic of
 // Recorder::update_sleeper and Recorder::seat_moment, term for term and in the same order, so
-// every value is the same to the bit. One pass over arrays, so that the compiler can run it four
-// sleepers at a time (its AVX2 version).
-template <bool Damped>
+// every value is the same to the bit. Specialised for a rail with damping (Damped), for a layer
+// between sleeper and ballast on some sleeper (Usp: top is not the sleeper) and for coefficients
+// that differ between sleepers (Varied), so that the common track reads fewer values per sleeper.
+template <bool Damped, bool Usp, bool Varied>
 TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& r, int lo, int n,
                                            const double* u, const double* v, const double* a,
                                            double* pad, double* bal, double* w, double* M) {
-    auto dot = [](const double* m, const double* x, int e0, int e1, int e2, int e3) {
+    auto dot = [](const double* m, const double* x, int e0, int e2) {
         double q = m[0] * x[e0];
-        q = m[1] * x[e1] + q;
+        q = m[1] * x[e0 + 1] + q;
         q = m[2] * x[e2] + q;
-        return m[3] * x[e3] + q;
+        return m[3] * x[e2 + 1] + q;
     };
     for (int i = 0; i < n; ++i) {
         const int j = lo + i;
-        const int ra = s.rail[j], sl = s.sleeper[j], tp = s.top[j], bl = s.below[j];
-        pad[i] = s.uk[j] * (u[ra] - u[sl]) + s.uc[j] * (v[ra] - v[sl]);
+        const int ra = s.rail[j], sl = s.sleeper[j], bl = s.below[j];
+        const int tp = Usp ? s.top[j] : sl;
+        const double uk = Varied ? s.uk[j] : s.uk0, uc = Varied ? s.uc[j] : s.uc0;
+        const double lk = Varied ? s.lk[j] : s.lk0, lc = Varied ? s.lc[j] : s.lc0;
+        pad[i] = uk * (u[ra] - u[sl]) + uc * (v[ra] - v[sl]);
         const int b = bl >= 0 ? bl : 0; // below -1: the ground, at rest
         const double ub = bl >= 0 ? u[b] : 0.0, vb = bl >= 0 ? v[b] : 0.0;
-        bal[i] = s.lk[j] * (u[tp] - ub) + s.lc[j] * (v[tp] - vb);
+        bal[i] = lk * (u[tp] - ub) + lc * (v[tp] - vb);
         w[i] = u[ra];
-        const int e0 = s.d0[j], e1 = s.d1[j], e2 = s.d2[j], e3 = s.d3[j];
-        double q1 = dot(r.k[1], u, e0, e1, e2, e3) + dot(r.m[1], a, e0, e1, e2, e3);
-        if constexpr (Damped) q1 = q1 + dot(r.c[1], v, e0, e1, e2, e3);
+        const int e0 = s.d0[j], e2 = s.d2[j];
+        double q1 = dot(r.k[1], u, e0, e2) + dot(r.m[1], a, e0, e2);
+        if constexpr (Damped) q1 = q1 + dot(r.c[1], v, e0, e2);
         // The moment M + q1 - q0 sx with M = 0 (no wheel in the element). At a seat on a node
         // (sx = 0, most seats) q0 sx is a signed zero when q0 is finite, and (0 + q1) minus a
         // zero is 0 + q1 to the bit. q0 is finite: the integrators stop a run whose state is not
@@ -70,8 +76,8 @@ TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& 
         // recorded. q0 is still formed off a node, and when q1 is not finite.
         double q0sx = 0;
         if (s.sx[j] != 0 || !(std::abs(q1) <= std::numeric_limits<double>::max())) {
-            double q0 = dot(r.k[0], u, e0, e1, e2, e3) + dot(r.m[0], a, e0, e1, e2, e3);
-            if constexpr (Damped) q0 = q0 + dot(r.c[0], v, e0, e1, e2, e3);
+            double q0 = dot(r.k[0], u, e0, e2) + dot(r.m[0], a, e0, e2);
+            if constexpr (Damped) q0 = q0 + dot(r.c[0], v, e0, e2);
             q0sx = q0 * s.sx[j];
         }
         const double M0 = 0;
@@ -98,18 +104,30 @@ TRACKDYN_SIMD_INLINE void envelope_body(double* const* env, int jr, int n, const
     }
 }
 
-void seat_values_baseline(bool damped, const SeatView& s, const MomentRows& r, int lo, int n,
-                          const double* u, const double* v, const double* a, double* pad,
-                          double* bal, double* w, double* M) {
-    damped ? seat_values_body<true>(s, r, lo, n, u, v, a, pad, bal, w, M)
-           : seat_values_body<false>(s, r, lo, n, u, v, a, pad, bal, w, M);
+using SeatValues = void (*)(const SeatView&, const MomentRows&, int, int, const double*,
+                            const double*, const double*, double*, double*, double*, double*);
+template <bool Damped, bool Usp, bool Varied>
+void seat_values_baseline(const SeatView& s, const MomentRows& r, int lo, int n, const double* u,
+                          const double* v, const double* a, double* pad, double* bal, double* w,
+                          double* M) {
+    seat_values_body<Damped, Usp, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
-TRACKDYN_SIMD_AVX2 void seat_values_avx2(bool damped, const SeatView& s, const MomentRows& r,
-                                         int lo, int n, const double* u, const double* v,
-                                         const double* a, double* pad, double* bal, double* w,
-                                         double* M) {
-    damped ? seat_values_body<true>(s, r, lo, n, u, v, a, pad, bal, w, M)
-           : seat_values_body<false>(s, r, lo, n, u, v, a, pad, bal, w, M);
+template <bool Damped, bool Usp, bool Varied>
+TRACKDYN_SIMD_AVX2 void seat_values_avx2(const SeatView& s, const MomentRows& r, int lo, int n,
+                                         const double* u, const double* v, const double* a,
+                                         double* pad, double* bal, double* w, double* M) {
+    seat_values_body<Damped, Usp, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
+}
+template <bool Damped, bool Usp, bool Varied> SeatValues seat_values_for(bool avx2) {
+    return avx2 ? seat_values_avx2<Damped, Usp, Varied> : seat_values_baseline<Damped, Usp, Varied>;
+}
+SeatValues seat_values(bool avx2, bool damped, bool usp, bool varied) {
+    static constexpr std::array<SeatValues (*)(bool), 8> pick = {
+        seat_values_for<false, false, false>, seat_values_for<false, false, true>,
+        seat_values_for<false, true, false>,  seat_values_for<false, true, true>,
+        seat_values_for<true, false, false>,  seat_values_for<true, false, true>,
+        seat_values_for<true, true, false>,   seat_values_for<true, true, true>};
+    return pick[static_cast<std::size_t>(4 * damped + 2 * usp + varied)](avx2);
 }
 void envelope_baseline(double* const* env, int jr, int n, const double* pad, const double* bal,
                        const double* w, const double* M) {
@@ -212,7 +230,7 @@ void Recorder::set_near_range(const RunSetup& s, Recording mode) {
         seats_.push_back(st);
     }
     kelvin_ = !seats_.empty() && std::all_of(seats_.begin(), seats_.end(), [](const Seat& st) {
-        return st.forces && !st.general;
+        return st.forces && !st.general && st.d[1] == st.d[0] + 1 && st.d[3] == st.d[2] + 1;
     });
     if (kelvin_) {
         for (const auto& st : seats_) {
@@ -221,9 +239,11 @@ void Recorder::set_near_range(const RunSetup& s, Recording mode) {
             s_top_.push_back(st.top);
             s_below_.push_back(st.below);
             s_d0_.push_back(st.d[0]);
-            s_d1_.push_back(st.d[1]);
             s_d2_.push_back(st.d[2]);
-            s_d3_.push_back(st.d[3]);
+            usp_ = usp_ || st.top != st.sleeper;
+            const auto& f = seats_.front();
+            varied_ = varied_ || st.upper_k != f.upper_k || st.upper_c != f.upper_c ||
+                      st.lower_k != f.lower_k || st.lower_c != f.lower_c;
             s_uk_.push_back(st.upper_k);
             s_uc_.push_back(st.upper_c);
             s_lk_.push_back(st.lower_k);
@@ -590,10 +610,11 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
         for (int j = lo; j <= hi; ++j) update_sleeper(in, j, j + shift);
         return;
     }
+    const auto& s0 = seats_.front();
     const SeatView sv{s_rail_.data(), s_sleeper_.data(), s_top_.data(), s_below_.data(),
-                      s_d0_.data(),   s_d1_.data(),      s_d2_.data(),  s_d3_.data(),
-                      s_uk_.data(),   s_uc_.data(),      s_lk_.data(),  s_lc_.data(),
-                      s_sx_.data()};
+                      s_d0_.data(),   s_d2_.data(),      s_uk_.data(),  s_uc_.data(),
+                      s_lk_.data(),   s_lc_.data(),      s_sx_.data(),  s0.upper_k,
+                      s0.upper_c,     s0.lower_k,        s0.lower_c};
     MomentRows mr{};
     for (int i = 0; i < 2; ++i)
         for (int c = 0; c < 4; ++c) {
@@ -604,9 +625,8 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
     const int n = hi - lo + 1;
     const bool avx2 = fem::simd::current() == fem::simd::Isa::Avx2;
     const double *u = in.st.u.data(), *v = in.st.v.data(), *a = in.st.a.data();
-    (avx2 ? seat_values_avx2 : seat_values_baseline)(rail_damped_, sv, mr, lo, n, u, v, a,
-                                                     now_pad_.data(), now_bal_.data(),
-                                                     now_w_.data(), now_M_.data());
+    seat_values(avx2, rail_damped_, usp_, varied_)(sv, mr, lo, n, u, v, a, now_pad_.data(),
+                                                   now_bal_.data(), now_w_.data(), now_M_.data());
     // A sleeper whose moment lies in a loaded element: seat_moment with the wheels' terms.
     for (const auto& l : located_) {
         const auto e = static_cast<std::size_t>(l.p.element);

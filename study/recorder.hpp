@@ -112,12 +112,14 @@ private:
     std::vector<Seat> seats_;
     double seat_moment(const solver::State& st, const Seat& s) const;
     // The same per sleeper as arrays, for one pass over a range of sleepers when every seat is a
-    // pair of Kelvin elements (forces && !general): rail, sleeper, top, below, element DOFs
-    // (d0..d3), the Kelvin coefficients and the moment's offset. seat_first_[e] to
-    // seat_first_[e + 1]: the sleepers whose moment lies in rail element e (a wheel on that
-    // element adds its terms: seat_moment).
+    // pair of Kelvin elements (forces && !general): rail, sleeper, top, below, the element's
+    // first DOF at each node (d0, d2), the Kelvin coefficients and the moment's offset.
+    // seat_first_[e] to seat_first_[e + 1]: the sleepers whose moment lies in rail element e (a
+    // wheel on that element adds its terms: seat_moment).
     bool kelvin_ = false;
-    std::vector<int> s_rail_, s_sleeper_, s_top_, s_below_, s_d0_, s_d1_, s_d2_, s_d3_;
+    bool usp_ = false;    // a layer between sleeper and ballast somewhere: top is not the sleeper
+    bool varied_ = false; // the Kelvin coefficients differ between sleepers
+    std::vector<int> s_rail_, s_sleeper_, s_top_, s_below_, s_d0_, s_d2_;
     std::vector<double> s_uk_, s_uc_, s_lk_, s_lc_, s_sx_;
     std::vector<int> seat_first_;
     // This step's values over a range (pad, ballast, deflection, moment).
