@@ -48,12 +48,20 @@ struct MomentRows {
 template <bool Damped, bool Usp, bool Varied>
 TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& r, int lo, int n,
                                            const double* u, const double* v, const double* a,
-                                           double* pad, double* bal, double* w, double* M) {
-    auto dot = [](const double* m, const double* x, int e0, int e2) {
-        double q = m[0] * x[e0];
-        q = m[1] * x[e0 + 1] + q;
-        q = m[2] * x[e2] + q;
-        return m[3] * x[e2 + 1] + q;
+                                           double* __restrict pad, double* __restrict bal,
+                                           double* __restrict w, double* __restrict M) {
+    // The coefficients in locals: the outputs cannot alias them, so they stay in registers.
+    struct Row {
+        double c0, c1, c2, c3;
+    };
+    auto row = [](const double* m) { return Row{m[0], m[1], m[2], m[3]}; };
+    const Row k0 = row(r.k[0]), k1 = row(r.k[1]), m0 = row(r.m[0]), m1 = row(r.m[1]);
+    const Row c0 = row(r.c[0]), c1 = row(r.c[1]);
+    auto dot = [](const Row& m, const double* x, int e0, int e2) {
+        double q = m.c0 * x[e0];
+        q = m.c1 * x[e0 + 1] + q;
+        q = m.c2 * x[e2] + q;
+        return m.c3 * x[e2 + 1] + q;
     };
     for (int i = 0; i < n; ++i) {
         const int j = lo + i;
@@ -67,8 +75,8 @@ TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& 
         bal[i] = lk * (u[tp] - ub) + lc * (v[tp] - vb);
         w[i] = u[ra];
         const int e0 = s.d0[j], e2 = s.d2[j];
-        double q1 = dot(r.k[1], u, e0, e2) + dot(r.m[1], a, e0, e2);
-        if constexpr (Damped) q1 = q1 + dot(r.c[1], v, e0, e2);
+        double q1 = dot(k1, u, e0, e2) + dot(m1, a, e0, e2);
+        if constexpr (Damped) q1 = q1 + dot(c1, v, e0, e2);
         // The moment M + q1 - q0 sx with M = 0 (no wheel in the element). At a seat on a node
         // (sx = 0, most seats) q0 sx is a signed zero when q0 is finite, and (0 + q1) minus a
         // zero is 0 + q1 to the bit. q0 is finite: the integrators stop a run whose state is not
@@ -76,8 +84,8 @@ TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& 
         // recorded. q0 is still formed off a node, and when q1 is not finite.
         double q0sx = 0;
         if (s.sx[j] != 0 || !(std::abs(q1) <= std::numeric_limits<double>::max())) {
-            double q0 = dot(r.k[0], u, e0, e2) + dot(r.m[0], a, e0, e2);
-            if constexpr (Damped) q0 = q0 + dot(r.c[0], v, e0, e2);
+            double q0 = dot(k0, u, e0, e2) + dot(m0, a, e0, e2);
+            if constexpr (Damped) q0 = q0 + dot(c0, v, e0, e2);
             q0sx = q0 * s.sx[j];
         }
         const double M0 = 0;
