@@ -42,10 +42,15 @@ struct MomentRows {
 // The rail-seat and ballast forces, the rail deflection and the rail moment at sleepers lo to
 // lo + n - 1 of the model, without the wheels' own terms in a loaded element: the arithmetic of
 // Recorder::update_sleeper and Recorder::seat_moment, term for term and in the same order, so
-// every value is the same to the bit. Specialised for a rail with damping (Damped), for a layer
-// between sleeper and ballast on some sleeper (Usp: top is not the sleeper) and for coefficients
-// that differ between sleepers (Varied), so that the common track reads fewer values per sleeper.
-template <bool Damped, bool Usp, bool Varied>
+// every value is the same to the bit. Specialised for a rail with damping (Damped), for the
+// layers under the sleepers (Layers) and for coefficients that differ between sleepers (Varied),
+// so that the common track reads fewer values per sleeper.
+enum class Layers {
+    ground, // the ballast force from the sleeper to the ground (below -1) at every sleeper
+    node,   // from the sleeper to a DOF below it (a ballast mass, a mat) at every sleeper
+    general // an under-sleeper pad somewhere (top is not the sleeper), or both kinds of below
+};
+template <bool Damped, Layers L, bool Varied>
 TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& r, int lo, int n,
                                            const double* u, const double* v, const double* a,
                                            double* __restrict pad, double* __restrict bal,
@@ -65,13 +70,20 @@ TRACKDYN_SIMD_INLINE void seat_values_body(const SeatView& s, const MomentRows& 
     };
     for (int i = 0; i < n; ++i) {
         const int j = lo + i;
-        const int ra = s.rail[j], sl = s.sleeper[j], bl = s.below[j];
-        const int tp = Usp ? s.top[j] : sl;
+        const int ra = s.rail[j], sl = s.sleeper[j];
+        const int tp = L == Layers::general ? s.top[j] : sl;
         const double uk = Varied ? s.uk[j] : s.uk0, uc = Varied ? s.uc[j] : s.uc0;
         const double lk = Varied ? s.lk[j] : s.lk0, lc = Varied ? s.lc[j] : s.lc0;
         pad[i] = uk * (u[ra] - u[sl]) + uc * (v[ra] - v[sl]);
-        const int b = bl >= 0 ? bl : 0; // below -1: the ground, at rest
-        const double ub = bl >= 0 ? u[b] : 0.0, vb = bl >= 0 ? v[b] : 0.0;
+        double ub = 0.0, vb = 0.0; // below -1: the ground, at rest
+        if constexpr (L == Layers::node) {
+            ub = u[s.below[j]];
+            vb = v[s.below[j]];
+        } else if constexpr (L == Layers::general) {
+            const int bl = s.below[j], b = bl >= 0 ? bl : 0;
+            ub = bl >= 0 ? u[b] : 0.0;
+            vb = bl >= 0 ? v[b] : 0.0;
+        }
         bal[i] = lk * (u[tp] - ub) + lc * (v[tp] - vb);
         w[i] = u[ra];
         const int e0 = s.d0[j], e2 = s.d2[j];
@@ -114,28 +126,33 @@ TRACKDYN_SIMD_INLINE void envelope_body(double* const* env, int jr, int n, const
 
 using SeatValues = void (*)(const SeatView&, const MomentRows&, int, int, const double*,
                             const double*, const double*, double*, double*, double*, double*);
-template <bool Damped, bool Usp, bool Varied>
+template <bool Damped, Layers L, bool Varied>
 void seat_values_baseline(const SeatView& s, const MomentRows& r, int lo, int n, const double* u,
                           const double* v, const double* a, double* pad, double* bal, double* w,
                           double* M) {
-    seat_values_body<Damped, Usp, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
+    seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
-template <bool Damped, bool Usp, bool Varied>
+template <bool Damped, Layers L, bool Varied>
 TRACKDYN_SIMD_AVX2 void seat_values_avx2(const SeatView& s, const MomentRows& r, int lo, int n,
                                          const double* u, const double* v, const double* a,
                                          double* pad, double* bal, double* w, double* M) {
-    seat_values_body<Damped, Usp, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
+    seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
-template <bool Damped, bool Usp, bool Varied> SeatValues seat_values_for(bool avx2) {
-    return avx2 ? seat_values_avx2<Damped, Usp, Varied> : seat_values_baseline<Damped, Usp, Varied>;
+template <bool Damped, Layers L, bool Varied> SeatValues seat_values_for(bool avx2) {
+    return avx2 ? seat_values_avx2<Damped, L, Varied> : seat_values_baseline<Damped, L, Varied>;
 }
-SeatValues seat_values(bool avx2, bool damped, bool usp, bool varied) {
-    static constexpr std::array<SeatValues (*)(bool), 8> pick = {
-        seat_values_for<false, false, false>, seat_values_for<false, false, true>,
-        seat_values_for<false, true, false>,  seat_values_for<false, true, true>,
-        seat_values_for<true, false, false>,  seat_values_for<true, false, true>,
-        seat_values_for<true, true, false>,   seat_values_for<true, true, true>};
-    return pick[static_cast<std::size_t>(4 * damped + 2 * usp + varied)](avx2);
+template <bool Damped, Layers L> SeatValues seat_values_for(bool avx2, bool varied) {
+    return varied ? seat_values_for<Damped, L, true>(avx2)
+                  : seat_values_for<Damped, L, false>(avx2);
+}
+template <bool Damped> SeatValues seat_values_for(bool avx2, Layers l, bool varied) {
+    return l == Layers::ground ? seat_values_for<Damped, Layers::ground>(avx2, varied)
+           : l == Layers::node ? seat_values_for<Damped, Layers::node>(avx2, varied)
+                               : seat_values_for<Damped, Layers::general>(avx2, varied);
+}
+SeatValues seat_values(bool avx2, bool damped, Layers l, bool varied) {
+    return damped ? seat_values_for<true>(avx2, l, varied)
+                  : seat_values_for<false>(avx2, l, varied);
 }
 void envelope_baseline(double* const* env, int jr, int n, const double* pad, const double* bal,
                        const double* w, const double* M) {
@@ -249,6 +266,7 @@ void Recorder::set_near_range(const RunSetup& s, Recording mode) {
             s_d0_.push_back(st.d[0]);
             s_d2_.push_back(st.d[2]);
             usp_ = usp_ || st.top != st.sleeper;
+            (st.below >= 0 ? below_node_ : below_ground_) = true;
             const auto& f = seats_.front();
             varied_ = varied_ || st.upper_k != f.upper_k || st.upper_c != f.upper_c ||
                       st.lower_k != f.lower_k || st.lower_c != f.lower_c;
@@ -633,8 +651,12 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
     const int n = hi - lo + 1;
     const bool avx2 = fem::simd::current() == fem::simd::Isa::Avx2;
     const double *u = in.st.u.data(), *v = in.st.v.data(), *a = in.st.a.data();
-    seat_values(avx2, rail_damped_, usp_, varied_)(sv, mr, lo, n, u, v, a, now_pad_.data(),
-                                                   now_bal_.data(), now_w_.data(), now_M_.data());
+    const Layers layers = usp_                            ? Layers::general
+                          : below_ground_ && !below_node_ ? Layers::ground
+                          : below_node_ && !below_ground_ ? Layers::node
+                                                          : Layers::general;
+    seat_values(avx2, rail_damped_, layers, varied_)(sv, mr, lo, n, u, v, a, now_pad_.data(),
+                                                     now_bal_.data(), now_w_.data(), now_M_.data());
     // A sleeper whose moment lies in a loaded element: seat_moment with the wheels' terms.
     for (const auto& l : located_) {
         const auto e = static_cast<std::size_t>(l.p.element);

@@ -119,6 +119,7 @@ private:
     bool kelvin_ = false;
     bool usp_ = false;    // a layer between sleeper and ballast somewhere: top is not the sleeper
     bool varied_ = false; // the Kelvin coefficients differ between sleepers
+    bool below_ground_ = false, below_node_ = false; // some stack ends on the ground, on a DOF
     std::vector<int> s_rail_, s_sleeper_, s_top_, s_below_, s_d0_, s_d2_;
     std::vector<double> s_uk_, s_uc_, s_lk_, s_lc_, s_sx_;
     std::vector<int> seat_first_;
