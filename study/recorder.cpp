@@ -9,6 +9,10 @@
 #include <numbers>
 #include <sstream>
 
+#if defined(TRACKDYN_SIMD_X86)
+#include <immintrin.h>
+#endif
+
 namespace trackdyn::study {
 
 namespace {
@@ -132,6 +136,65 @@ void seat_values_baseline(const SeatView& s, const MomentRows& r, int lo, int n,
                           double* M) {
     seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
+#if defined(TRACKDYN_SIMD_X86)
+// The common track (an undamped rail, every stack from the sleeper to the ground, the same
+// coefficients everywhere) four sleepers at a time: seat_values_body's operations lane by lane,
+// in the same order, without fused multiply-add, so each lane's value has the same bits.
+TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRows& r, int lo, int n,
+                                              const double* u, const double* v, const double* a,
+                                              double* pad, double* bal, double* w, double* M) {
+#define TD_ADD(x, y) _mm256_add_pd(x, y)
+#define TD_MUL(x, y) _mm256_mul_pd(x, y)
+#define TD_SUB(x, y) _mm256_sub_pd(x, y)
+#define TD_GATHER(x, p, o)                                                                         \
+    _mm256_set_pd(x[p[j + 3] + o], x[p[j + 2] + o], x[p[j + 1] + o], x[p[j] + o])
+#define TD_DOT(c, x0, x1, x2, x3)                                                                  \
+    TD_ADD(TD_MUL(c[3], x3), TD_ADD(TD_MUL(c[2], x2), TD_ADD(TD_MUL(c[1], x1), TD_MUL(c[0], x0))))
+    const __m256d uk = _mm256_set1_pd(s.uk0), uc = _mm256_set1_pd(s.uc0);
+    const __m256d lk = _mm256_set1_pd(s.lk0), lc = _mm256_set1_pd(s.lc0);
+    __m256d k0[4], k1[4], m0[4], m1[4];
+    for (int c = 0; c < 4; ++c) {
+        k0[c] = _mm256_set1_pd(r.k[0][c]);
+        k1[c] = _mm256_set1_pd(r.k[1][c]);
+        m0[c] = _mm256_set1_pd(r.m[0][c]);
+        m1[c] = _mm256_set1_pd(r.m[1][c]);
+    }
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
+    const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        const int j = lo + i;
+        const __m256d ur = TD_GATHER(u, s.rail, 0), us = TD_GATHER(u, s.sleeper, 0),
+                      vr = TD_GATHER(v, s.rail, 0), vs = TD_GATHER(v, s.sleeper, 0);
+        _mm256_storeu_pd(pad + i, TD_ADD(TD_MUL(uk, TD_SUB(ur, us)), TD_MUL(uc, TD_SUB(vr, vs))));
+        _mm256_storeu_pd(bal + i,
+                         TD_ADD(TD_MUL(lk, TD_SUB(us, zero)), TD_MUL(lc, TD_SUB(vs, zero))));
+        _mm256_storeu_pd(w + i, ur);
+        const __m256d u0 = TD_GATHER(u, s.d0, 0), u1 = TD_GATHER(u, s.d0, 1),
+                      u2 = TD_GATHER(u, s.d2, 0), u3 = TD_GATHER(u, s.d2, 1);
+        const __m256d a0 = TD_GATHER(a, s.d0, 0), a1 = TD_GATHER(a, s.d0, 1),
+                      a2 = TD_GATHER(a, s.d2, 0), a3 = TD_GATHER(a, s.d2, 1);
+        const __m256d q1 = TD_ADD(TD_DOT(k1, u0, u1, u2, u3), TD_DOT(m1, a0, a1, a2, a3));
+        const __m256d q0 = TD_ADD(TD_DOT(k0, u0, u1, u2, u3), TD_DOT(m0, a0, a1, a2, a3));
+        const __m256d sx = _mm256_loadu_pd(s.sx + j);
+        // q0 sx where the one-sleeper update forms it (off a node, or q1 not finite), else 0
+        const __m256d keep =
+            _mm256_or_pd(_mm256_cmp_pd(sx, zero, _CMP_NEQ_UQ),
+                         _mm256_cmp_pd(_mm256_and_pd(q1, abs_mask), big, _CMP_NLE_UQ));
+        const __m256d q0sx = _mm256_and_pd(keep, TD_MUL(q0, sx));
+        _mm256_storeu_pd(M + i, TD_SUB(TD_ADD(zero, q1), q0sx));
+    }
+#undef TD_ADD
+#undef TD_MUL
+#undef TD_SUB
+#undef TD_GATHER
+#undef TD_DOT
+    seat_values_body<false, Layers::ground, false>(s, r, lo + i, n - i, u, v, a, pad + i, bal + i,
+                                                   w + i, M + i);
+}
+#endif
+
 template <bool Damped, Layers L, bool Varied>
 TRACKDYN_SIMD_AVX2 void seat_values_avx2(const SeatView& s, const MomentRows& r, int lo, int n,
                                          const double* u, const double* v, const double* a,
@@ -139,6 +202,10 @@ TRACKDYN_SIMD_AVX2 void seat_values_avx2(const SeatView& s, const MomentRows& r,
     seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
 template <bool Damped, Layers L, bool Varied> SeatValues seat_values_for(bool avx2) {
+#if defined(TRACKDYN_SIMD_X86)
+    if constexpr (!Damped && L == Layers::ground && !Varied)
+        if (avx2) return seat_values_ground_x4;
+#endif
     return avx2 ? seat_values_avx2<Damped, L, Varied> : seat_values_baseline<Damped, L, Varied>;
 }
 template <bool Damped, Layers L> SeatValues seat_values_for(bool avx2, bool varied) {
