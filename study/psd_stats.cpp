@@ -97,6 +97,23 @@ double upcrossing_rate(const PeriodicGaussian& g, double u) {
     return nu / static_cast<double>(K);
 }
 
+double equivalent_bandwidth(std::span<const double> f, std::span<const double> s) {
+    if (f.size() != s.size() || f.size() < 2)
+        throw std::invalid_argument("equivalent_bandwidth: f and s need the same size >= 2");
+    double a = 0, b = 0; // int S df, int S^2 df (trapezoidal in ln f, as response_moments)
+    for (std::size_t k = 0; k + 1 < f.size(); ++k) {
+        const double d = std::log(f[k + 1] / f[k]);
+        a += 0.5 * d * (s[k] * f[k] + s[k + 1] * f[k + 1]);
+        b += 0.5 * d * (s[k] * s[k] * f[k] + s[k + 1] * s[k + 1] * f[k + 1]);
+    }
+    return b > 0 ? a * a / b : 0.0;
+}
+
+double record_mean_square_variance(double B_e, double T, double df_c) {
+    if (!(B_e > 0) || !(T > 0)) return 0.0;
+    return std::max(0.0, 1 / T - std::max(0.0, df_c)) / B_e;
+}
+
 double ExtremeDistribution::quantile(double p) const {
     if (u.size() < 2 || !(p > cdf.front()) || !(p <= cdf.back()))
         return std::numeric_limits<double>::quiet_NaN();
@@ -458,6 +475,10 @@ PsdStatistics psd_statistics(const input::Case& c, bool sleeper_passing) {
     out.irregularity_sigma =
         amp * std::sqrt(geometry::band_variance(spec, ir.band_min, ir.band_max));
     const double T = out.duration;
+    // The profile's period (the generator's, study/run_setup.cpp: the track plus two steps, at
+    // least one longest wavelength) sets the spacing of its waves in frequency at this speed.
+    const double period = std::max(std::ceil(tr.length() / ir.step + 2) * ir.step, ir.band_max);
+    const double df_c = v / period;
     const int mid = P / 2; // the midspan node (elements_per_bay even: exactly; odd: the nearer)
     // The contact wheel whose force has the largest sigma relative to its load carries the
     // contact metrics (one wheel: that wheel).
@@ -529,6 +550,18 @@ PsdStatistics psd_statistics(const input::Case& c, bool sleeper_passing) {
             for (std::size_t q = 0; q < mp.size(); ++q)
                 add(static_cast<double>(q) / static_cast<double>(mp.size()), stat, 0);
         }
+        // The spread of the run's own level: B_e of the response PSD (averaged over the
+        // positions used) and the relative variance of the run's mean square.
+        std::vector<double> sr(f.size(), 0.0);
+        const std::size_t np = bay ? t.h2.size() : 1;
+        for (std::size_t q = 0; q < np; ++q)
+            for (std::size_t k = 0; k < f.size(); ++k)
+                sr[k] += t.h2[q][k] * irregularity_psd_hz(spec, v, f[k]) / static_cast<double>(np);
+        L.bandwidth = equivalent_bandwidth(f, sr);
+        const double V = record_mean_square_variance(L.bandwidth, T, df_c);
+        // The std of the run's sigma relative to its mean: sqrt(X) for X gamma with mean 1 and
+        // variance V, to second order in V.
+        L.record_sigma_cv = std::sqrt(V) / 2;
         L.extreme = maximum_distribution(g, T);
         L.extreme_mean = sign * L.extreme.mean;
         L.extreme_std = L.extreme.std;
@@ -586,11 +619,13 @@ nlohmann::json psd_summary(const PsdStatistics& s) {
     j["hertz_linear_stiffness_N_per_m"] = s.k_hertz;
     nlohmann::json loads = nlohmann::json::object();
     for (const auto& L : s.loads)
-        loads[L.metric] = {{"static", L.static_value},          {"sigma", L.sigma},
-                           {"sigma_sleeper", L.sigma_sleeper},  {"sigma_midspan", L.sigma_midspan},
-                           {"zero_crossing_rate_per_s", L.nu0}, {"peaks", L.peaks},
-                           {"extreme_mean", L.extreme_mean},    {"extreme_std", L.extreme_std},
-                           {"periodic_min", L.periodic_min},    {"periodic_max", L.periodic_max}};
+        loads[L.metric] = {
+            {"static", L.static_value},          {"sigma", L.sigma},
+            {"sigma_sleeper", L.sigma_sleeper},  {"sigma_midspan", L.sigma_midspan},
+            {"zero_crossing_rate_per_s", L.nu0}, {"peaks", L.peaks},
+            {"extreme_mean", L.extreme_mean},    {"extreme_std", L.extreme_std},
+            {"periodic_min", L.periodic_min},    {"periodic_max", L.periodic_max},
+            {"bandwidth_Hz", L.bandwidth},       {"record_sigma_cv", L.record_sigma_cv}};
     j["loads"] = loads;
     j["sleeper_passing"] = s.periodic;
     j["sleeper_passing_run_s"] = s.periodic_run_s;

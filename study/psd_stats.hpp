@@ -82,6 +82,19 @@ struct ExtremeDistribution {
 };
 ExtremeDistribution maximum_distribution(const PeriodicGaussian& g, double T);
 
+// The record's own level. Over a record of duration T a stationary process's mean square is
+// itself random: its variance relative to the squared mean is, for a Gaussian process,
+// 1 / (B_e T) with B_e = (int S df)^2 / int S^2 df the equivalent statistical bandwidth (Bendat &
+// Piersol, "Random Data"). The profile generator (geometry/synthesis.hpp) sums waves of fixed
+// amplitude and random phase spaced df_c = 1 / period in frequency: the pairs of waves closer
+// than about 1 / T beat within the record, a wave alone adds nothing, so the relative variance
+// is (1 / T - df_c) / B_e (S smooth on the scale 1 / T; 0 when the record is one whole period).
+// s [unit^2/Hz] the response's one-sided PSD at the increasing frequencies f [Hz]; df_c = 0 for
+// Rayleigh amplitudes (a Gaussian process). This spread is part of the process: the
+// distribution of the maximum over the record (maximum_distribution) already holds it.
+double equivalent_bandwidth(std::span<const double> f, std::span<const double> s);
+double record_mean_square_variance(double B_e, double T, double df_c);
+
 // One load of the PSD method: its static value, the standard deviation of its fluctuation, and
 // the distribution of its largest value over the run (or the smallest, for contact_force_min_N).
 struct PsdLoad {
@@ -96,6 +109,8 @@ struct PsdLoad {
     double periodic_max = 0;         // its range [unit] (both static_value without one)
     double extreme_mean = 0;         // expected largest (smallest for a minimum) value over the run
     double extreme_std = 0;          // its standard deviation
+    double bandwidth = 0;            // B_e of the fluctuation's PSD [Hz]
+    double record_sigma_cv = 0;      // spread of a run's own sigma from run to run (relative)
     double sign = 1;                 // +1: a maximum, -1: a minimum
     ExtremeDistribution extreme;     // the distribution of the largest value of sign * X
     double quantile(double p) const; // quantile p of the extreme value

@@ -8,6 +8,7 @@
 #include "study/psd_stats.hpp"
 #include "study/run.hpp"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
@@ -293,4 +294,104 @@ TEST_CASE("psd: the contact-loss warning and the refusals", "[study][psd]") {
                           Catch::Contains("random irregularity"));
     CHECK_THROWS_WITH(study::psd_statistics(mc_case({"vehicle.model=force"})),
                       Catch::Contains("vehicle.model"));
+}
+
+TEST_CASE("psd: the record's own level: mean square and maximum over a short record",
+          "[study][psd]") {
+    // What the profile generator does, at a short record: waves of equal amplitude (unit
+    // variance in all) and random phase at the multiples of 1 / P of a period P = 5 s, filling
+    // 15 to 35 Hz (a flat band: B_e = 20 Hz), seen over T = 0.5 s, a tenth of the period. 2000
+    // realisations, sampled at 40 points per period of the fastest wave.
+    const double P = 5, T = 0.5, f0 = 15, f1 = 35, dt = 1 / (40 * f1);
+    const int R = 2000;
+    std::vector<double> fj;
+    for (int j = 1; j / P <= f1 + 1e-9; ++j)
+        if (j / P >= f0 - 1e-9) fj.push_back(j / P);
+    const auto M = fj.size();
+    double m2 = 0;
+    for (double f : fj) m2 += std::pow(2 * pi * f, 2) / static_cast<double>(M);
+    std::mt19937_64 rng(11);
+    std::vector<double> ms, maxima;
+    const auto steps = static_cast<int>(std::lround(T / dt));
+    for (int r = 0; r < R; ++r) {
+        std::vector<cplx> z(M), rot(M);
+        for (std::size_t j = 0; j < M; ++j) {
+            const double ph = 2 * pi * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+            z[j] = std::polar(std::sqrt(2.0 / static_cast<double>(M)), ph);
+            rot[j] = std::polar(1.0, 2 * pi * fj[j] * dt);
+        }
+        double mx = -1e300, sq = 0;
+        for (int k = 0; k < steps; ++k) {
+            double x = 0;
+            for (std::size_t j = 0; j < M; ++j) {
+                x += z[j].real();
+                z[j] *= rot[j];
+            }
+            mx = std::max(mx, x);
+            sq += x * x / steps;
+        }
+        ms.push_back(sq);
+        maxima.push_back(mx);
+    }
+    auto moments = [&](const std::vector<double>& y) {
+        double m = 0, v = 0, m4 = 0;
+        for (double x : y) m += x / R;
+        for (double x : y) v += (x - m) * (x - m) / (R - 1);
+        for (double x : y) m4 += std::pow(x - m, 4) / R;
+        return std::array<double, 3>{m, v, m4};
+    };
+    // The flat band's equivalent bandwidth is its width (trapezoidal rule on 400 points: the two
+    // edge intervals are half-weighted, a 0.3 % error).
+    std::vector<double> fg, sg;
+    for (int k = 0; k < 400; ++k) {
+        fg.push_back(f0 * std::pow(f1 / f0, k / 399.0));
+        sg.push_back(1 / (f1 - f0));
+    }
+    const double Be = study::equivalent_bandwidth(fg, sg);
+    CHECK(Be == Approx(f1 - f0).epsilon(0.003));
+    // The record's mean square: its relative variance against (1 / T - 1 / P) / B_e; the
+    // standard error of a sample variance from the sample's fourth moment.
+    const auto [msm, msv, ms4] = moments(ms);
+    const double V = study::record_mean_square_variance(f1 - f0, T, 1 / P);
+    const double se_v = std::sqrt((ms4 - msv * msv) / R);
+    INFO("mean square " << msm << ", its variance " << msv << " +- " << se_v << "; predicted " << V
+                        << ", Gaussian " << 1 / ((f1 - f0) * T));
+    CHECK(msm == Approx(1).epsilon(0.02)); // the waves' sum: unit variance (a 1 % spread)
+    CHECK(std::abs(msv - V) < 3 * se_v);
+    // Rayleigh amplitudes would give 1 / (B_e T) = 0.1: 10 % more, several standard errors here.
+    CHECK(std::abs(msv - 1 / ((f1 - f0) * T)) > std::abs(msv - V));
+    // The maximum over the record: the Poisson model of one stationary process with the
+    // ensemble's sigma holds it; the same model mixed over the record's level (sigma scaled by
+    // sqrt(X), X gamma with mean 1 and variance V) counts the level's spread twice.
+    const auto [mm, mv, m4] = moments(maxima);
+    const double sd = std::sqrt(mv), se = sd / std::sqrt(R);
+    // The standard error of a sample std: sqrt(Var(s^2)) / (2 s).
+    const double se_sd = std::sqrt((m4 - mv * mv) / R) / (2 * sd);
+    const study::PeriodicGaussian g{{0.0}, {0.0}, {1.0}, {std::sqrt(m2)}};
+    const auto d = study::maximum_distribution(g, T);
+    // The mixture's mean and variance by total expectation and variance over X, in y = ln X
+    // (density proportional to exp(k (y - e^y)), k = 1 / V; 81 points over -10 to +6 of its
+    // spread, the trapezoidal rule on a smooth bell).
+    const double k = 1 / V, sy = std::sqrt(1 / k + 0.5 / (k * k));
+    double wsum = 0, e1 = 0, e2 = 0;
+    for (int i = 0; i < 81; ++i) {
+        const double y = sy * (-10 + 16.0 * i / 80), c = std::exp(0.5 * y);
+        const double w = std::exp(k * (y - std::exp(y)) + k);
+        const auto dc = study::maximum_distribution({{0.0}, {0.0}, {c}, {c * std::sqrt(m2)}}, T);
+        wsum += w;
+        e1 += w * dc.mean;
+        e2 += w * (dc.std * dc.std + dc.mean * dc.mean);
+    }
+    const double mix_mean = e1 / wsum, mix_std = std::sqrt(e2 / wsum - mix_mean * mix_mean);
+    INFO("maxima: mean " << mm << " +- " << se << ", std " << sd << " +- " << se_sd
+                         << "; stationary " << d.mean << ", " << d.std << "; mixed over the level "
+                         << mix_mean << ", " << mix_std);
+    // The Poisson assumption and the sampling bias the mean as in the test above: three
+    // standard errors plus 1 % of it.
+    CHECK(std::abs(d.mean - mm) < 3 * se + 0.01 * mm);
+    // The std: three standard errors plus 5 % for the Poisson assumption (about independent
+    // up-crossings, N = 13 here).
+    CHECK(std::abs(d.std - sd) < 3 * se_sd + 0.05 * sd);
+    // The mixture's std is 30 % high, many standard errors: the level is already in the model.
+    CHECK(mix_std - sd > 10 * se_sd);
 }
