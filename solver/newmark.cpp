@@ -75,7 +75,7 @@ bool same_stack(const fem::SupportStack& a, const fem::SupportStack& b) {
 
 Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
     : m_(&model), o_(opt), k_(opt.dt, opt.gamma, opt.beta, opt.alpha),
-      Mop_(model.track(), fem::Matrix::M), Cop_(model.track(), fem::Matrix::C) {
+      Mop_(model.track(), fem::Matrix::M), Cop_(model.track(), fem::Matrix::C), MCop_(Mop_, Cop_) {
     const double al = o_.alpha;
     const auto& sys = model.system();
     const Eigen::SparseMatrix<double> A = k_.c0 * sys.M + (1 + al) * (k_.c1 * sys.C + sys.K);
@@ -93,6 +93,7 @@ Newmark::Newmark(const CoupledModel& model, const NewmarkOptions& opt)
         vehicle_inv_ = Av.inverse();
         Y_ = -vehicle_inv_ * E;
     }
+    blocked_ = MCop_.fused() && n >= o_.blocked_from;
     pm_.resize(n);
     pc_.resize(n);
     r_.resize(n);
@@ -162,6 +163,7 @@ void Newmark::start(const State& s) {
     for (int w = 0; w < m_->wheels(); ++w) prev_shape_[w] = m_->shape(w, s.t, origin_);
     force_scale_ = std::max(1.0, s.F.cwiseAbs().maxCoeff());
     rhs_ready_ = false;
+    r_ready_ = false;
     pad_start();
 }
 
@@ -176,6 +178,7 @@ void Newmark::shift_window() {
     for (int w = 0; w < m_->wheels(); ++w) prev_shape_[w] = m_->shape(w, s_.t, origin_);
     ++shifts_;
     rhs_ready_ = false;
+    r_ready_ = false;
 }
 
 void Newmark::step() {
@@ -192,21 +195,24 @@ void Newmark::step() {
     // r = M (c0 u + c2 v + c3 a) + C ((1+al)(c1 u - b1 v - b2 a) + al v) + al K u - al f_n.
     // The two bracketed vectors pm, pc come from the previous step's update pass (which has u, v,
     // a at hand); only after start() or a window shift are they computed here.
-    if (!rhs_ready_) {
-        double* __restrict pm = pm_.data();
-        double* __restrict pc = pc_.data();
-        const double* __restrict uu = u;
-        const double* __restrict vv = v;
-        const double* __restrict aa = a;
+    if (!r_ready_) {
+        if (!rhs_ready_) {
+            double* __restrict pm = pm_.data();
+            double* __restrict pc = pc_.data();
+            const double* __restrict uu = u;
+            const double* __restrict vv = v;
+            const double* __restrict aa = a;
 #pragma omp simd
-        for (int j = 0; j < n; ++j) {
-            pm[j] = c0 * uu[j] + c2 * vv[j] + c3 * aa[j];
-            pc[j] = g1 * (c1 * uu[j] - b1 * vv[j] - b2 * aa[j]) + al * vv[j];
+            for (int j = 0; j < n; ++j) {
+                pm[j] = c0 * uu[j] + c2 * vv[j] + c3 * aa[j];
+                pc[j] = g1 * (c1 * uu[j] - b1 * vv[j] - b2 * aa[j]) + al * vv[j];
+            }
         }
+        Mop_.apply(pm_.data(), r_.data()); // r = M pm + C pc
+        Cop_.apply_add(pc_.data(), r_.data());
     }
     rhs_ready_ = false;
-    Mop_.apply(pm_.data(), r_.data());
-    Cop_.apply_add(pc_.data(), r_.data());
+    r_ready_ = false;
     if (al != 0) {
         Kb_.multiply(u, tmp_.data());
         r_ += al * tmp_;
@@ -369,17 +375,41 @@ void Newmark::step() {
     for (int w = 0; w < W; ++w)
         if (!m_->is_force(w))
             for (int j = 0; j < 4; ++j) fold(g1 * F[w] * sh[w].n[j], slot[w][j], x0_.data());
-    double umax = 0;
-    bool nonfinite = false;
-    {
-        const UpdateCoefficients uc{c0, c2, c3, dtg, dtg1, g1, c1, b1, b2, al};
-        double usum = 0; // NaN or Inf anywhere makes the sum non-finite
-        if (fem::simd::current() == fem::simd::Isa::Avx2)
-            update_avx2(uc, n, x0_.data(), u, v, a, pm_.data(), pc_.data(), umax, usum);
+    // The update; blocked: block by block as the next step's products M pm + C pc need its rows,
+    // so that pm and pc are read again while they are in the L1 cache, r_ (u1 here) receiving the
+    // products after each row's update has read it.
+    struct Pass {
+        UpdateCoefficients uc;
+        bool avx2;
+        double *u1, *u, *v, *a, *pm, *pc;
+        double umax = 0, usum = 0; // NaN or Inf anywhere makes the sum non-finite
+    } pass{{c0, c2, c3, dtg, dtg1, g1, c1, b1, b2, al},
+           fem::simd::current() == fem::simd::Isa::Avx2,
+           x0_.data(),
+           u,
+           v,
+           a,
+           pm_.data(),
+           pc_.data()};
+    auto rows = [](void* context, int r0, int r1) {
+        auto& p = *static_cast<Pass*>(context);
+        double mx = 0, sm = 0;
+        if (p.avx2)
+            update_avx2(p.uc, r1 - r0, p.u1 + r0, p.u + r0, p.v + r0, p.a + r0, p.pm + r0,
+                        p.pc + r0, mx, sm);
         else
-            update_baseline(uc, n, x0_.data(), u, v, a, pm_.data(), pc_.data(), umax, usum);
-        nonfinite = !std::isfinite(usum);
+            update_baseline(p.uc, r1 - r0, p.u1 + r0, p.u + r0, p.v + r0, p.a + r0, p.pm + r0,
+                            p.pc + r0, mx, sm);
+        p.umax = std::max(p.umax, mx);
+        p.usum += sm;
+    };
+    if (blocked_) {
+        MCop_.apply(pm_.data(), pc_.data(), r_.data(), rows, &pass);
+    } else {
+        rows(&pass, 0, n);
     }
+    const double umax = pass.umax;
+    const bool nonfinite = !std::isfinite(pass.usum);
     if (nv > 0) {
         Eigen::VectorXd& y1 = y1_;
         y1 = y0;
@@ -397,6 +427,7 @@ void Newmark::step() {
     ++step_;
     prev_shape_ = sh;
     rhs_ready_ = true;
+    r_ready_ = blocked_;
 
     // The quick check folded into the update loop (|u| max, a non-finite sum) costs nothing; only
     // when it fires does the full scan run, which names the quantity, DOF and value.

@@ -42,6 +42,14 @@ struct NewmarkOptions {
     // (eight partitions at once, one per SIMD lane; twisted where the track is too short for it),
     // twisted (two substitution chains at once) or standard (one); the results agree to round-off.
     BandedLDLT::Order banded_order = BandedLDLT::Order::Spike;
+    // From this many track DOFs on, the update pass and the next step's M and C products run
+    // block by block (about 64 rail nodes), so that the vectors they share are read from the L1
+    // cache instead of from memory; below it the two run one after the other over the whole
+    // track (their vectors fit in the L2 cache, and the blocks' overhead would cost more than
+    // they save). The results are identical to the last bit either way
+    // (tests/solver/test_newmark_blocked.cpp); the threshold is measured (docs/architecture.md,
+    // "What a Newmark step does").
+    int blocked_from = 50000;
     // HHT: beta = (1 - alpha)^2 / 4, gamma = (1 - 2 alpha) / 2.
     static NewmarkOptions hht(double dt, double alpha);
 };
@@ -85,8 +93,12 @@ private:
     NewmarkOptions o_;
     NewmarkCoefficients k_;
     BandedLDLT track_;
-    // The right-hand side's M and C products, matrix-free (fem/block_operator.hpp); K only for HHT.
+    // The right-hand side's M and C products, matrix-free (fem/block_operator.hpp): two passes,
+    // or with the blocked update (NewmarkOptions::blocked_from) one pass fused with the update;
+    // K only for HHT.
     fem::BlockOperator Mop_, Cop_;
+    fem::SumOperator MCop_;
+    bool blocked_ = false;
     BandedSym Kb_;
     Eigen::MatrixXd vehicle_inv_; // A_v^-1
     Eigen::MatrixXd Y_;           // A_v^-1 (-E)
@@ -94,6 +106,7 @@ private:
     std::vector<CoupledModel::Shape> prev_shape_; // for HHT's f_n and the window shift
     Eigen::VectorXd pm_, pc_, r_, tmp_;
     bool rhs_ready_ = false; // pm_, pc_ hold the current state's right-hand side vectors
+    bool r_ready_ = false;   // and r_ holds M pm + C pc (the update pass computed it)
     // Column cache: dof -> slot; slots hold A^-1 e_dof.
     std::unordered_map<int, int> slot_of_;
     std::vector<int> dof_of_slot_;

@@ -39,3 +39,62 @@ TEST_CASE("block operator equals the assembled sparse matrices", "[fem][block]")
         CHECK((z - ref).norm() <= 1e-12 * ref.norm());
     }
 }
+
+TEST_CASE("the fused M and C product equals the two passes to the last bit", "[fem][block]") {
+    // 0: shear-coupled ballast masses and a Rayleigh-damped rail (links across every bay: one
+    // block; C has the rail's chain); 1: a plain ballasted track (several blocks).
+    const int kind = GENERATE(0, 1);
+    fem::TrackSpec t;
+    t.sleepers = kind == 0 ? 31 : 150;
+    t.elements_per_bay = kind == 0 ? 3 : 5;
+    fem::SupportStack s;
+    s.subgrade_k = 90e6;
+    s.subgrade_c = 20e3;
+    if (kind == 0) {
+        t.rail.rayleigh_mass = 2.0;
+        t.rail.rayleigh_stiff = 1e-5;
+        s.ballast_m = 400;
+        s.shear_k = 3e7;
+        s.shear_c = 1e3;
+    }
+    t.supports.assign(t.sleepers, s);
+    t.supports[7].pad_c = 1.5e5;
+    const fem::TrackModel m(t);
+    const int n = m.dofs();
+    const fem::BlockOperator M(m, fem::Matrix::M), C(m, fem::Matrix::C);
+    const fem::SumOperator MC(M, C);
+    REQUIRE(MC.fused());
+    CHECK((kind == 0 ? MC.block_count() == 1 : MC.block_count() > 1));
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -3, 5).array().cos();
+    const Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(n, -2, 7).array().sin();
+    Eigen::VectorXd ref(n);
+    M.apply(x.data(), ref.data());
+    C.apply_add(z.data(), ref.data());
+
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(n, std::nan("")); // a row left unwritten shows
+    MC.apply(x.data(), z.data(), y.data());
+    CHECK(y == ref);
+
+    // With the inputs produced block by block: x and z hold NaN until offered; the rows are
+    // offered in order, each once, and y is written only behind them.
+    struct Feed {
+        const Eigen::VectorXd *x, *z;
+        Eigen::VectorXd xs, zs, y;
+        int next = 0;
+        bool in_order = true, y_behind = true;
+    } f{&x, &z, Eigen::VectorXd::Constant(n, std::nan("")),
+        Eigen::VectorXd::Constant(n, std::nan("")), Eigen::VectorXd::Constant(n, std::nan(""))};
+    auto ready = [](void* c, int r0, int r1) {
+        auto& q = *static_cast<Feed*>(c);
+        q.in_order = q.in_order && r0 == q.next && r1 > r0;
+        q.next = r1;
+        for (int i = r0; i < q.y.size(); ++i) q.y_behind = q.y_behind && std::isnan(q.y[i]);
+        q.xs.segment(r0, r1 - r0) = q.x->segment(r0, r1 - r0);
+        q.zs.segment(r0, r1 - r0) = q.z->segment(r0, r1 - r0);
+    };
+    MC.apply(f.xs.data(), f.zs.data(), f.y.data(), ready, &f);
+    CHECK(f.in_order);
+    CHECK(f.next == n);
+    CHECK(f.y_behind);
+    CHECK(f.y == ref);
+}
