@@ -236,22 +236,27 @@ TEST_CASE("recording near the wheels: the AVX2 and baseline passes give the same
         WARN("no AVX2 on this CPU: only the baseline pass runs");
         return;
     }
-    // A damped rail: the moment's C v terms too.
-    const auto c =
-        load("paper_dynamic.ini", {"rail.damping_mass=2", "rail.damping_stiffness=1e-5"});
     struct Restore {
         simd::Isa saved = simd::current();
         ~Restore() { simd::force(saved); }
     } restore;
-    simd::force(simd::Isa::Baseline);
-    const auto base = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
-    simd::force(simd::Isa::Avx2);
-    const auto avx2 = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
-    REQUIRE(base.envelope.size() == avx2.envelope.size());
-    int differing = 0;
-    for (std::size_t j = 0; j < base.envelope.size(); ++j) {
-        const auto a = fields(base.envelope[j]), b = fields(avx2.envelope[j]);
-        for (std::size_t f = 0; f < 8; ++f) differing += !same(a[f], b[f]);
+    // The undamped rail on stacks ending on the ground (the four-lane pass), and a damped rail
+    // (the moment's C v terms, the compiled pass).
+    int differing = 0, compared = 0;
+    for (const std::vector<std::string>& sets :
+         {std::vector<std::string>{},
+          std::vector<std::string>{"rail.damping_mass=2", "rail.damping_stiffness=1e-5"}}) {
+        const auto c = load("paper_dynamic.ini", sets);
+        simd::force(simd::Isa::Baseline);
+        const auto base = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
+        simd::force(simd::Isa::Avx2);
+        const auto avx2 = study::run_dynamic(c, {}, 0, study::Recording::near_wheels);
+        REQUIRE(base.envelope.size() == avx2.envelope.size());
+        for (std::size_t j = 0; j < base.envelope.size(); ++j) {
+            const auto a = fields(base.envelope[j]), b = fields(avx2.envelope[j]);
+            for (std::size_t f = 0; f < 8; ++f) differing += !same(a[f], b[f]), ++compared;
+        }
     }
+    CHECK(compared == 2 * 61 * 8); // the paper case's 61 sleepers, twice
     CHECK(differing == 0);
 }
