@@ -143,9 +143,11 @@ void add_track_keys(std::vector<KeySpec>& keys) {
         keys.push_back(k);
     }
     keys.push_back(num("pad.clamping_force", dim::force, "N", "-", 0, false,
-                       "the fastening's clamping (toe) force on the pad per rail seat, which "
-                       "preloads it; pad.model = nonlinear only, and there required (0: an "
-                       "unclamped pad)"));
+                       "the fastening's clamping (toe) force on the pad per rail seat. With "
+                       "pad.model = nonlinear it preloads the curve, and is required there (0: "
+                       "an unclamped pad); with a linear pad it is the tension a rail seat takes "
+                       "before it opens, the threshold of the pad-tension warning beside the "
+                       "rail's dead load (unset: the dead load alone)"));
     {
         KeySpec k = num("pad.secant_loads", dim::force, "N", "-", 0, false,
                         "two rail-seat loads F1, F2 between which `trackdyn static` reports the "

@@ -844,7 +844,7 @@ void check_pad(const CaseValues& cv, Case& c, std::vector<std::string>& errors) 
         if (p.zone) // auto (case_used.ini writes it) is no value
             errors.push_back(c.where("pad.zone") +
                              "belongs to a nonlinear pad; give pad.model = nonlinear");
-        for (const char* k : {"pad.curve", "pad.clamping_force", "pad.secant_loads"})
+        for (const char* k : {"pad.curve", "pad.secant_loads"})
             if (cv.has_value(k))
                 errors.push_back(c.where(k) +
                                  "belongs to a nonlinear pad; give pad.model = nonlinear");

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct RunSetup {
     // pad.model = nonlinear: the pads' law, their matrix stiffness (the tangent at the static
     // state, which `track` holds) and the zone; null otherwise (docs/dynamics.md).
     std::shared_ptr<const solver::NonlinearPads> pads;
+    // A linear pad's pad.clamping_force [N]: the tension a rail seat takes, beyond the rail's
+    // dead load, before it opens (the pad-tension warning); null when the case does not give it.
+    std::optional<double> pad_clamp;
 };
 // Validates the case for a dynamic run and derives everything (track length, run length, time
 // step); throws CaseError with the key, value and what was expected (study/run_setup.cpp).

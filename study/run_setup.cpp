@@ -300,6 +300,7 @@ RunSetup setup_run(const Case& c) {
     }
     s.method = c.solver.method;
     nonlinear_pads(c, s);
+    if (c.pad.model != input::PadModel::nonlinear) s.pad_clamp = c.pad.clamping_force;
     moving_window(c, s);
     return s;
 }

@@ -16,30 +16,44 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
     return buf;
 }
 
-// The most negative pad (or ballast) force of the envelope, when it exceeds the dead load the
-// model leaves out (it carries no gravity on the track): the rail's weight over a bay on a pad,
-// that and the sleeper's weight on the ballast. Beyond it a real rail seat (without the
-// fastening's clamping force, which the model does not know) or sleeper would lift off.
+// The most negative pad (or ballast) force of the envelope, when it exceeds what holds the
+// rail seat (the sleeper) down: the dead load the model leaves out (it carries no gravity on the
+// track), the rail's weight over a bay on a pad, that and the sleeper's weight on the ballast;
+// on a pad also the fastening's clamping force when the case gives it (pad.clamping_force).
+// Beyond it a real rail seat would open or the sleeper would lift off.
 void tension(const RunResult& r, bool pad, std::vector<std::string>& out) {
     constexpr double g = 9.81; // [m/s^2]
     const auto& t = r.setup.track;
+    const double clamp = pad ? r.setup.pad_clamp.value_or(0.0) : 0.0;
     double worst = 0, fmin = 0, dead_at = 0;
     int jmin = -1;
     for (int j = 0; j < static_cast<int>(r.envelope.size()); ++j) {
         const double f = pad ? r.envelope[j].pad_min : r.envelope[j].bal_min;
         const double dead = g * (t.rail.mass * t.spacing + (pad ? 0.0 : t.supports[j].sleeper_m));
-        if (f < -dead && f + dead < worst) worst = f + dead, fmin = f, jmin = j, dead_at = dead;
+        const double hold = dead + clamp;
+        if (f < -hold && f + hold < worst) worst = f + hold, fmin = f, jmin = j, dead_at = dead;
     }
     if (jmin < 0) return;
     const int n = jmin - centre_sleeper(t);
-    out.push_back(std::string(pad ? "rail pad" : "ballast") + " in tension: " +
-                  fmt("%.2f kN at sleeper %.0f (x = %.2f m from the centre sleeper), beyond the "
-                      "%.2f kN dead load of ",
-                      fmin * 1e-3, n, n * t.spacing, dead_at * 1e-3) +
-                  (pad ? "the rail over a bay: without the fastening's clamping force the rail "
-                         "seat would open"
-                       : "rail and sleeper: the sleeper would lift off the ballast") +
-                  "; the linear model's forces there are out of range");
+    const std::string where = fmt("%.2f kN at sleeper %.0f (x = %.2f m from the centre sleeper)",
+                                  fmin * 1e-3, n, n * t.spacing);
+    const std::string range = "; the linear model's forces there are out of range";
+    if (!pad)
+        out.push_back("ballast in tension: " + where +
+                      fmt(", beyond the %.2f kN dead load of rail and sleeper", dead_at * 1e-3) +
+                      ": the sleeper would lift off the ballast" + range);
+    else if (r.setup.pad_clamp)
+        out.push_back("rail pad in tension: " + where +
+                      fmt(", beyond the %.2f kN clamping force (pad.clamping_force) and the %.2f "
+                          "kN dead load of the rail over a bay",
+                          clamp * 1e-3, dead_at * 1e-3) +
+                      ": the rail seat would open" + range);
+    else
+        out.push_back("rail pad in tension: " + where +
+                      fmt(", beyond the %.2f kN dead load of the rail over a bay", dead_at * 1e-3) +
+                      ": without the fastening's clamping force the rail seat would open" + range +
+                      "; give pad.clamping_force (the fastening's toe load per rail seat) to "
+                      "judge it against the clamp");
 }
 
 // Nonlinear pads: a rail seat that lifts off, and a correction force left out beyond the zone

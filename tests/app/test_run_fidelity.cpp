@@ -139,6 +139,43 @@ TEST_CASE("run: tension in pad and ballast is a warning with its size and place"
     fs::remove_all(d);
 }
 
+TEST_CASE("run: a linear pad's clamping force is the pad-tension warning's threshold",
+          "[app][run]") {
+    // Without pad.clamping_force the paper's case warns of pad tension beyond the dead load (the
+    // test above); its size T comes from the envelope. A clamp of T / 2 is still exceeded (T / 2
+    // + the rail's dead load over a bay, 0.35 kN, stays below T while T > 0.7 kN: required
+    // below), a clamp of T is not; the ballast's warning does not depend on the clamp.
+    const fs::path d = temp_path("clamp0");
+    const auto r = run_trackdyn("run cases/paper_dynamic.ini --out " + d.string());
+    REQUIRE(r.code == 0);
+    const auto j0 = read_json(d / "summary.json");
+    const Csv env(d / "envelope.csv");
+    const auto& f = env["rail_seat_force_min_N"];
+    const double T = -*std::min_element(f.begin(), f.end());
+    fs::remove_all(d);
+    REQUIRE(T > 2e3); // [N]: a few times the dead load, so that T / 2 clears it
+    CHECK(warning_with(j0, "rail pad in tension").find("give pad.clamping_force") !=
+          std::string::npos);
+
+    char half[64], full[64];
+    std::snprintf(half, sizeof half, " --set pad.clamping_force=%.1fN", T / 2);
+    std::snprintf(full, sizeof full, " --set pad.clamping_force=%.1fN", T);
+    const auto jh = summary_of(std::string("run cases/paper_dynamic.ini") + half, "clamph");
+    const std::string w = warning_with(jh, "rail pad in tension");
+    REQUIRE(!w.empty());
+    char named[64];
+    std::snprintf(named, sizeof named, "beyond the %.2f kN clamping force", T / 2 * 1e-3);
+    CHECK(w.find(named) != std::string::npos);
+    CHECK(!warning_with(jh, "ballast in tension").empty());
+
+    const auto jf = summary_of(std::string("run cases/paper_dynamic.ini") + full, "clampf");
+    CHECK(warning_with(jf, "rail pad in tension").empty());
+    CHECK(!warning_with(jf, "ballast in tension").empty());
+    // The clamp changes the warning only: the linear model's answer is the same.
+    CHECK(jf["contact_force_max_N"].get<double>() == j0["contact_force_max_N"].get<double>());
+    CHECK(jf["rail_seat_force_max_N"].get<double>() == j0["rail_seat_force_max_N"].get<double>());
+}
+
 TEST_CASE("run: contact loss is a warning", "[app][run]") {
     const auto loss = summary_of(
         "run cases/paper_dynamic.ini --set defect.depth=2mm --set defect.wavelength=1m", "loss");
