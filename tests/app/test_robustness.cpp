@@ -154,12 +154,15 @@ TEST_CASE("a run killed at random moments never leaves a truncated output", "[ap
             CHECK(h.size() > 7);
             CHECK(h.compare(h.size() - 8, 8, "</html>\n") == 0);
         }
-        // Nothing else but temporary files of killed writers ("NAME.tmp.PID...").
+        // Nothing else but temporary files of killed writers ("NAME.tmp.PID...") and the --out
+        // probe of a run killed between writing and removing it (".trackdyn-probe.PID"), as
+        // docs/robustness.md says.
         for (const auto& e : fs::directory_iterator(d)) {
             const std::string f = e.path().filename().string();
             INFO(f);
             CHECK((reference.count(f) || f == "contact_force.png" || f == "envelopes.png" ||
-                   f == "report.html" || f.find(".tmp.") != std::string::npos));
+                   f == "report.html" || f.find(".tmp.") != std::string::npos ||
+                   f.rfind(".trackdyn-probe.", 0) == 0));
         }
     }
     CHECK(complete_seen > 0); // the check looked at real files
