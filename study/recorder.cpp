@@ -38,6 +38,9 @@ struct SeatView {
     const int *rail, *sleeper, *top, *below, *d0, *d2;
     const double *uk, *uc, *lk, *lc, *sx;
     double uk0, uc0, lk0, lc0; // every seat's coefficients when they are all the same
+    // 1 where rail = d0, sleeper = d0 + 2 and d2 = d0 + 3 (a seat at the first node of its element,
+    // the sleeper's DOF numbered after the node's): the seat's values lie side by side.
+    const unsigned char* packed;
 };
 struct MomentRows {
     double k[2][4], m[2][4], c[2][4];
@@ -137,6 +140,20 @@ void seat_values_baseline(const SeatView& s, const MomentRows& r, int lo, int n,
     seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
 #if defined(TRACKDYN_SIMD_X86)
+// x[d[i]] to x[d[i] + 3] for i = 0 to 3, one load each, transposed: c0 holds x[d[i]] in lane i, c1
+// x[d[i] + 1], c2 x[d[i] + 2], c3 x[d[i] + 3].
+TRACKDYN_SIMD_AVX2 TRACKDYN_SIMD_INLINE void packed_rows(const double* x, const int* d, __m256d& c0,
+                                                         __m256d& c1, __m256d& c2, __m256d& c3) {
+    const __m256d r0 = _mm256_loadu_pd(x + d[0]), r1 = _mm256_loadu_pd(x + d[1]),
+                  r2 = _mm256_loadu_pd(x + d[2]), r3 = _mm256_loadu_pd(x + d[3]);
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
+                  t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    c0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+    c1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+    c2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+    c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
 // The common track (an undamped rail, every stack from the sleeper to the ground, the same
 // coefficients everywhere) four sleepers at a time: seat_values_body's operations lane by lane,
 // in the same order, without fused multiply-add, so each lane's value has the same bits.
@@ -152,11 +169,9 @@ TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRow
     TD_ADD(TD_MUL(c[3], x3), TD_ADD(TD_MUL(c[2], x2), TD_ADD(TD_MUL(c[1], x1), TD_MUL(c[0], x0))))
     const __m256d uk = _mm256_set1_pd(s.uk0), uc = _mm256_set1_pd(s.uc0);
     const __m256d lk = _mm256_set1_pd(s.lk0), lc = _mm256_set1_pd(s.lc0);
-    __m256d k0[4], k1[4], m0[4], m1[4];
+    __m256d k1[4], m1[4];
     for (int c = 0; c < 4; ++c) {
-        k0[c] = _mm256_set1_pd(r.k[0][c]);
         k1[c] = _mm256_set1_pd(r.k[1][c]);
-        m0[c] = _mm256_set1_pd(r.m[0][c]);
         m1[c] = _mm256_set1_pd(r.m[1][c]);
     }
     const __m256d zero = _mm256_setzero_pd();
@@ -165,24 +180,52 @@ TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRow
     int i = 0;
     for (; i + 4 <= n; i += 4) {
         const int j = lo + i;
-        const __m256d ur = TD_GATHER(u, s.rail, 0), us = TD_GATHER(u, s.sleeper, 0),
-                      vr = TD_GATHER(v, s.rail, 0), vs = TD_GATHER(v, s.sleeper, 0);
+        __m256d ur, us, vr, vs, u0, u1, u2, u3, a0, a1, a2, a3;
+        if (s.packed[j] & s.packed[j + 1] & s.packed[j + 2] & s.packed[j + 3]) {
+            // Each seat's rail w, theta, sleeper w and the next node's w are x[d0] to x[d0 + 3]:
+            // one load per sleeper and a 4 x 4 transpose give the same values as the gathers.
+            __m256d unused_v1, unused_v3, a_sleeper;
+            packed_rows(u, s.d0 + j, u0, u1, us, u2);
+            packed_rows(v, s.d0 + j, vr, unused_v1, vs, unused_v3);
+            packed_rows(a, s.d0 + j, a0, a1, a_sleeper, a2);
+            ur = u0;
+            u3 = TD_GATHER(u, s.d2, 1);
+            a3 = TD_GATHER(a, s.d2, 1);
+        } else {
+            ur = TD_GATHER(u, s.rail, 0);
+            us = TD_GATHER(u, s.sleeper, 0);
+            vr = TD_GATHER(v, s.rail, 0);
+            vs = TD_GATHER(v, s.sleeper, 0);
+            u0 = TD_GATHER(u, s.d0, 0);
+            u1 = TD_GATHER(u, s.d0, 1);
+            u2 = TD_GATHER(u, s.d2, 0);
+            u3 = TD_GATHER(u, s.d2, 1);
+            a0 = TD_GATHER(a, s.d0, 0);
+            a1 = TD_GATHER(a, s.d0, 1);
+            a2 = TD_GATHER(a, s.d2, 0);
+            a3 = TD_GATHER(a, s.d2, 1);
+        }
         _mm256_storeu_pd(pad + i, TD_ADD(TD_MUL(uk, TD_SUB(ur, us)), TD_MUL(uc, TD_SUB(vr, vs))));
         _mm256_storeu_pd(bal + i,
                          TD_ADD(TD_MUL(lk, TD_SUB(us, zero)), TD_MUL(lc, TD_SUB(vs, zero))));
         _mm256_storeu_pd(w + i, ur);
-        const __m256d u0 = TD_GATHER(u, s.d0, 0), u1 = TD_GATHER(u, s.d0, 1),
-                      u2 = TD_GATHER(u, s.d2, 0), u3 = TD_GATHER(u, s.d2, 1);
-        const __m256d a0 = TD_GATHER(a, s.d0, 0), a1 = TD_GATHER(a, s.d0, 1),
-                      a2 = TD_GATHER(a, s.d2, 0), a3 = TD_GATHER(a, s.d2, 1);
         const __m256d q1 = TD_ADD(TD_DOT(k1, u0, u1, u2, u3), TD_DOT(m1, a0, a1, a2, a3));
-        const __m256d q0 = TD_ADD(TD_DOT(k0, u0, u1, u2, u3), TD_DOT(m0, a0, a1, a2, a3));
         const __m256d sx = _mm256_loadu_pd(s.sx + j);
-        // q0 sx where the one-sleeper update forms it (off a node, or q1 not finite), else 0
+        // q0 sx where the one-sleeper update forms it (off a node, or q1 not finite), else 0;
+        // four seats on nodes with finite q1 (the common case) need no q0.
         const __m256d keep =
             _mm256_or_pd(_mm256_cmp_pd(sx, zero, _CMP_NEQ_UQ),
                          _mm256_cmp_pd(_mm256_and_pd(q1, abs_mask), big, _CMP_NLE_UQ));
-        const __m256d q0sx = _mm256_and_pd(keep, TD_MUL(q0, sx));
+        __m256d q0sx = zero;
+        if (_mm256_movemask_pd(keep) != 0) {
+            __m256d k0[4], m0[4];
+            for (int c = 0; c < 4; ++c) {
+                k0[c] = _mm256_set1_pd(r.k[0][c]);
+                m0[c] = _mm256_set1_pd(r.m[0][c]);
+            }
+            const __m256d q0 = TD_ADD(TD_DOT(k0, u0, u1, u2, u3), TD_DOT(m0, a0, a1, a2, a3));
+            q0sx = _mm256_and_pd(keep, TD_MUL(q0, sx));
+        }
         _mm256_storeu_pd(M + i, TD_SUB(TD_ADD(zero, q1), q0sx));
     }
 #undef TD_ADD
@@ -260,7 +303,7 @@ Recorder::Recorder(const Case& c, const RunSetup& s, const fem::TrackModel& tm,
         env_[f].assign(r.envelope.size(), f % 2 == 0 ? -1e300 : 1e300);
     r.F_max.assign(W, -1e300);
     r.F_min.assign(W, 1e300);
-    env_before_ = r.envelope;
+    env_before_ = env_;
     fmax_all_ = r.F_max;
     fmin_all_ = r.F_min;
     loss_start_.assign(W, -1);
@@ -342,6 +385,8 @@ void Recorder::set_near_range(const RunSetup& s, Recording mode) {
             s_lk_.push_back(st.lower_k);
             s_lc_.push_back(st.lower_c);
             s_sx_.push_back(st.sx);
+            s_packed_.push_back(st.rail == st.d[0] && st.sleeper == st.d[0] + 2 &&
+                                st.d[2] == st.d[0] + 3);
         }
         // The seats in element order (their x grows with j): a count per element, then sums.
         seat_first_.assign(static_cast<std::size_t>(tm_.elements()) + 1, 0);
@@ -614,18 +659,20 @@ bool Recorder::unsettled(const Instant& in, long k) {
 
 void Recorder::reset_maxima() {
     // Only the sleepers updated since the last restart differ from the unset +-1e300.
-    for (int j = touched_lo_; j <= touched_hi_; ++j) {
-        const auto js = static_cast<std::size_t>(j);
-        auto& b = env_before_[js];
-        b.pad_max = std::max(b.pad_max, env_[0][js]);
-        b.pad_min = std::min(b.pad_min, env_[1][js]);
-        b.bal_max = std::max(b.bal_max, env_[2][js]);
-        b.bal_min = std::min(b.bal_min, env_[3][js]);
-        b.w_max = std::max(b.w_max, env_[4][js]);
-        b.w_min = std::min(b.w_min, env_[5][js]);
-        b.M_max = std::max(b.M_max, env_[6][js]);
-        b.M_min = std::min(b.M_min, env_[7][js]);
-        for (std::size_t f = 0; f < env_.size(); ++f) env_[f][js] = f % 2 == 0 ? -1e300 : 1e300;
+    // Field by field over the touched sleepers (one pass each, vectorised).
+    for (std::size_t f = 0; f < env_.size(); ++f) {
+        double* __restrict b = env_before_[f].data();
+        double* __restrict e = env_[f].data();
+        if (f % 2 == 0)
+            for (int j = touched_lo_; j <= touched_hi_; ++j) {
+                b[j] = std::max(b[j], e[j]);
+                e[j] = -1e300;
+            }
+        else
+            for (int j = touched_lo_; j <= touched_hi_; ++j) {
+                b[j] = std::min(b[j], e[j]);
+                e[j] = 1e300;
+            }
     }
     touched_lo_ = 0;
     touched_hi_ = -1;
@@ -707,7 +754,7 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
     const SeatView sv{s_rail_.data(), s_sleeper_.data(), s_top_.data(), s_below_.data(),
                       s_d0_.data(),   s_d2_.data(),      s_uk_.data(),  s_uc_.data(),
                       s_lk_.data(),   s_lc_.data(),      s_sx_.data(),  s0.upper_k,
-                      s0.upper_c,     s0.lower_k,        s0.lower_c};
+                      s0.upper_c,     s0.lower_k,        s0.lower_c,    s_packed_.data()};
     MomentRows mr{};
     for (int i = 0; i < 2; ++i)
         for (int c = 0; c < 4; ++c) {
@@ -861,7 +908,18 @@ void Recorder::finish(const solver::State& st) {
         e.M_min = env_[7][j];
     }
     if (!r_.settled) { // not settled before the defect: the maxima of the whole run
-        for (std::size_t j = 0; j < r_.envelope.size(); ++j) merge(r_.envelope[j], env_before_[j]);
+        for (std::size_t j = 0; j < r_.envelope.size(); ++j) {
+            RunResult::Env b;
+            b.pad_max = env_before_[0][j];
+            b.pad_min = env_before_[1][j];
+            b.bal_max = env_before_[2][j];
+            b.bal_min = env_before_[3][j];
+            b.w_max = env_before_[4][j];
+            b.w_min = env_before_[5][j];
+            b.M_max = env_before_[6][j];
+            b.M_min = env_before_[7][j];
+            merge(r_.envelope[j], b);
+        }
         r_.F_max = fmax_all_;
         r_.F_min = fmin_all_;
         r_.w_wheel_max = w_wheel_all_;

@@ -84,7 +84,8 @@ private:
     // The maxima from t = 0, for a run that does not settle before the defect: the envelopes up
     // to the last restart of the maxima (merged into env_before_ at each restart), together with
     // RunResult::envelope since then.
-    std::vector<RunResult::Env> env_before_;
+    // env_before_: one array per field per route sleeper, in the order of env_ below.
+    std::array<std::vector<double>, 8> env_before_;
     std::vector<double> fmax_all_, fmin_all_;
     double w_wheel_all_ = -1e300; // w_wheel_max over the whole run [m]
     long every_ = 1;
@@ -122,6 +123,7 @@ private:
     bool below_ground_ = false, below_node_ = false; // some stack ends on the ground, on a DOF
     std::vector<int> s_rail_, s_sleeper_, s_top_, s_below_, s_d0_, s_d2_;
     std::vector<double> s_uk_, s_uc_, s_lk_, s_lc_, s_sx_;
+    std::vector<unsigned char> s_packed_; // SeatView::packed
     std::vector<int> seat_first_;
     // This step's values over a range (pad, ballast, deflection, moment).
     std::vector<double> now_pad_, now_bal_, now_w_, now_M_;
