@@ -181,44 +181,31 @@ State moving_start(const CoupledModel& m, double t, double origin) {
 
 namespace {
 
-// The vehicle's part of the moving start (see moving_start): each wheel moves with the rail top
+// The vehicle's part of the moving start (see moving_start): each wheel moves with the profile
 // under it, the other DOFs follow the wheels quasi-statically, and the acceleration is the one the
 // forces give.
-void follow_contact(const CoupledModel& m, double t, double origin, State& s) {
+void follow_contact(const CoupledModel& m, double t, State& s) {
     const auto& veh = m.vehicle();
-    const auto& tr = m.track();
     const int nv = veh.dofs, W = m.wheels();
     if (nv == 0) return;
     const double V = m.speed();
-    // The height of the contact reference at x with the track frozen in its state at t and each
-    // wheel's force held: the rail under the point, its element's own bending and the
-    // irregularity, Z(x) = N(x)^T u + c(x) F + r(x) (positive down).
+    // A wheel's vertical velocity is V r'(x_w): the slope of the irregularity it runs onto. The
+    // track's static deflection travels with the wheel (quasi-statically, as the static state
+    // assumes), so the slope of the frozen deflection bowl at the contact point is not part of it:
+    // counted in, it gives the wheel a velocity the rail's field does not carry and a start
+    // transient on the smooth track (on cases/paper_dynamic.ini, not settled within 4 m instead of
+    // 2.32 m). r' is a forward difference over 1 um (a defect's or a profile's slope may jump at
+    // x_w): the truncation error (1 um / 2) r'' is 1e-8 of the slope on the shortest waves of
+    // interest (0.05 m), the round-off 1e-16 r / 1 um is far below it.
     std::vector<bool> is_wheel(static_cast<std::size_t>(nv), false);
     Eigen::VectorXd yv = Eigen::VectorXd::Zero(nv);
     for (int w = 0; w < W; ++w) {
         if (m.is_force(w)) continue;
         const int dof = veh.wheels[w].dof;
         is_wheel[static_cast<std::size_t>(dof)] = true;
-        const double xw = m.wheel_x(w, t), x = xw - origin;
-        const auto p = tr.locate(x);
-        const auto d = tr.element_dofs(p.element);
-        const auto nw = tr.shape(p);
-        const auto nx = fem::shape_w_dx(p.xi, tr.element_length(), tr.shear_phi());
-        double rail = 0; // d/dt N(x_w(t))^T u(t) = N^T v + V N'^T u
-        for (int i = 0; i < 4; ++i) rail += nw[i] * s.v[d[i]] + V * nx[i] * s.u[d[i]];
-        // The local bending and the irregularity by a forward difference: the slope the wheel
-        // runs onto (a defect's or a profile's slope may jump at x_w). 1 um: the truncation error
-        // (1 um / 2) r'' is 1e-8 of the slope on the shortest waves of interest (0.05 m), the
-        // round-off 1e-16 r / 1 um is far below it.
-        const double hx = 1e-6;
-        double dc = 0;
-        if (x + hx <= tr.spec().length()) {
-            const auto q = tr.locate(x + hx);
-            dc = (tr.local_bending_w(q, x + hx, 1.0) - tr.local_bending_w(p, x, 1.0)) / hx;
-        }
+        const double xw = m.wheel_x(w, t), hx = 1e-6;
         const auto& irr = m.irregularity();
-        const double dr = (irr.at(xw + hx) - irr.at(xw)) / hx;
-        yv[dof] = rail + V * (dc * s.F[w] + dr);
+        yv[dof] = V * (irr.at(xw + hx) - irr.at(xw)) / hx;
     }
     // The other DOFs (bogie and car body bounce and pitch) follow the wheels as the static
     // equilibrium does: K_ff yv_f = -K_fw yv_w, so that no suspension spring changes its force.
@@ -345,7 +332,7 @@ State moving_start(const CoupledModel& m, const StiffnessFactor& stiff, double t
     State s =
         m.pads() ? static_equilibrium_pads(m, t, origin) : static_equilibrium(m, stiff, t, origin);
     track_start(m, stiff, t, origin, s);
-    follow_contact(m, t, origin, s);
+    follow_contact(m, t, s);
     return s;
 }
 

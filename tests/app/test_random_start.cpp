@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -37,5 +38,30 @@ TEST_CASE("random profile at 100 km/h: no seed's largest contact force is at the
         // remaining 24.8 m: a random maximum lands there with a chance of 1 in 125 per seed.
         CHECK(head < rest);
     }
+    std::filesystem::remove_all(out);
+}
+
+TEST_CASE("the paper's case: its start transient decays inside the 4 m lead-in",
+          "[app][run][start]") {
+    // The same case with three times the lead-in is the reference: its start transient has 12 m
+    // to decay before the dip, so its maximum is the steady state's to within its own residue.
+    const auto out = temp_path("paper_settle");
+    const auto r4 =
+        run_trackdyn("run cases/paper_dynamic.ini --out '" + (out / "4").string() + "' -q");
+    const auto r12 = run_trackdyn("run cases/paper_dynamic.ini --set run.before=12m --out '" +
+                                  (out / "12").string() + "' -q");
+    INFO(r4.output << r12.output);
+    REQUIRE(r4.code == 0);
+    REQUIRE(r12.code == 0);
+    const auto s4 = trackdyn::test::read_summary(out / "4");
+    const auto s12 = trackdyn::test::read_summary(out / "12");
+    CHECK(s4["settled"].get<bool>());
+    CHECK(s4["settling_distance_m"].get<double>() < 4.0);
+    CHECK(r4.output.find("start transient") == std::string::npos);
+    // The settling test's own criterion: the remaining transient is below 0.1 % of the wheel
+    // load, so the maxima of the two lead-ins agree to that (measured 1e-4).
+    const double f4 = s4["contact_force_max_N"].get<double>();
+    const double f12 = s12["contact_force_max_N"].get<double>();
+    CHECK(std::abs(f4 - f12) < 1e-3 * 112.5e3);
     std::filesystem::remove_all(out);
 }
