@@ -43,7 +43,7 @@ TEST_CASE("random profile at 100 km/h: no seed's largest contact force is at the
 
 TEST_CASE("the paper's case: its start transient decays inside the 4 m lead-in",
           "[app][run][start]") {
-    // The same case with three times the lead-in is the reference: its start transient has 12 m
+    // The same case with three times its lead-in is the reference: its start transient has 12 m
     // to decay before the dip, so its maximum is the steady state's to within its own residue.
     const auto out = temp_path("paper_settle");
     const auto r4 =
