@@ -489,12 +489,16 @@ PsdStatistics psd_statistics(const input::Case& c, bool sleeper_passing) {
         if (sg > best) best = sg, jf = j;
     }
     const double P0 = s.static_loads[cw[jf]];
-    // The sleeper-passing response (a discrete support only), from ten bays of approach (the
-    // start transient decays within them on the tracks of the bundled cases; checked below).
+    // The sleeper-passing response (a discrete support only), from ten bays of approach, doubled
+    // up to forty until the run's settling test finds the start transient decayed (at 250 to
+    // 350 km/h on the Monte Carlo case it needs 11 to 17 bays).
     SleeperPassing sp;
     if (has_seats && sleeper_passing) {
-        constexpr int bays_before = 10;
-        sp = smooth_track_bay(c, s, cw[jf], bays_before);
+        int bays_before = 10;
+        for (;; bays_before *= 2) {
+            sp = smooth_track_bay(c, s, cw[jf], bays_before);
+            if (sp.settled || bays_before >= 40) break;
+        }
         out.periodic = true;
         out.periodic_run_s = sp.travel / v;
         if (!sp.settled)

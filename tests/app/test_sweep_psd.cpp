@@ -50,6 +50,9 @@ TEST_CASE("sweep --method psd: the Monte Carlo table's columns, one row per spee
     const double s350 = j["groups"][1]["loads"]["contact_force_max_N"]["sigma"];
     CHECK(s350 > 1.5 * s200);
     CHECK_FALSE(j["groups"][1]["contact_loss_risk"].get<bool>());
+    // At 350 km/h the smooth-track run needs more than ten bays of approach to settle (9.7 m on
+    // 0.6 m bays): the sleeper-passing part must come from a settled run, with no warning.
+    CHECK_THAT(r.output, !Contains("did not settle"));
 }
 
 TEST_CASE("sweep --method psd: contact loss is warned about and a bad method refused",
