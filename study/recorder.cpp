@@ -454,7 +454,8 @@ void Recorder::locate_loads(const solver::State& st, double origin) {
         loads_.emplace_back(model_.wheel_x(w, st.t) - origin, st.F[w]);
     for (const auto& [xl, P] : loads_) {
         const auto p = tm_.locate(xl);
-        located_.push_back({p, P * tm_.shape(p)});
+        const fem::Vec4 n = tm_.shape(p);
+        located_.push_back({p, n, P * n});
     }
 }
 
@@ -491,8 +492,12 @@ double Recorder::deflection(const Instant& in, double x) const {
 }
 
 double Recorder::deflection_at(const Instant& in, const fem::RailPoint& p) const {
+    return deflection_at(in, p, tm_.shape(p));
+}
+
+double Recorder::deflection_at(const Instant& in, const fem::RailPoint& p,
+                               const fem::Vec4& n) const {
     const auto d = tm_.element_dofs(p.element);
-    const auto n = tm_.shape(p);
     double w = 0;
     for (int i = 0; i < 4; ++i) w += n[i] * in.st.u[d[i]];
     for (std::size_t i = 0; i < located_.size(); ++i)
@@ -563,16 +568,25 @@ void Recorder::declare_columns(const Case& c) {
     auto in_model = [Lm](double xr, double origin) {
         return xr - origin >= 0 && xr - origin <= Lm;
     };
+    // A section's point on the rail depends on the origin only (fixed without a moving window):
+    // located again when the origin has moved.
+    struct SectionPoint {
+        double origin = nan; // never equal: located at the first row
+        fem::RailPoint p{};
+    };
     for (double x : c.output.sections) {
         add("rail_deflection_x" + section_name(x) + "_m",
-            [this, x, xc, in_model](const Instant& in) {
-                return in_model(xc + x, in.origin) ? deflection(in, xc + x - in.origin) : nan;
+            [this, x, xc, in_model, at = SectionPoint{}](const Instant& in) mutable {
+                if (!in_model(xc + x, in.origin)) return nan;
+                if (!(at.origin == in.origin)) at = {in.origin, tm_.locate(xc + x - in.origin)};
+                return deflection_at(in, at.p);
             });
         add("rail_moment_x" + section_name(x) + "_Nm",
-            [this, x, xc, Lm, in_model](const Instant& in) {
-                return in_model(xc + x, in.origin)
-                           ? moment(in.st, std::min(xc + x - in.origin, Lm * (1 - 1e-12)))
-                           : nan;
+            [this, x, xc, Lm, in_model, at = SectionPoint{}](const Instant& in) mutable {
+                if (!in_model(xc + x, in.origin)) return nan;
+                if (!(at.origin == in.origin))
+                    at = {in.origin, tm_.locate(std::min(xc + x - in.origin, Lm * (1 - 1e-12)))};
+                return moment_at(in.st, at.p);
             });
     }
     if (s_.track.on_slab()) declare_slab_columns(c);
@@ -821,7 +835,8 @@ void Recorder::record(const solver::State& st, long k, double origin) {
     update_contact(st);
     for (std::size_t i = 0; i < loads_.size(); ++i)
         if (const double xl = loads_[i].first; xl >= 0 && xl <= Lm_) {
-            const double w = deflection_at(in, located_[i].p); // where locate_loads found it
+            // where locate_loads found it, with the shape vector it formed there
+            const double w = deflection_at(in, located_[i].p, located_[i].n);
             r_.w_wheel_max = std::max(r_.w_wheel_max, w);
             w_wheel_all_ = std::max(w_wheel_all_, w);
         }

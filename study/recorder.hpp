@@ -67,6 +67,8 @@ private:
     double moment_at(const solver::State& st, const fem::RailPoint& p) const;
     double deflection(const Instant& in, double x) const;
     double deflection_at(const Instant& in, const fem::RailPoint& p) const;
+    // The same with the element's shape vector at p given (n = tm_.shape(p)).
+    double deflection_at(const Instant& in, const fem::RailPoint& p, const fem::Vec4& n) const;
 
     const RunSetup& s_;
     const fem::TrackModel& tm_;
@@ -90,11 +92,11 @@ private:
     double w_wheel_all_ = -1e300; // w_wheel_max over the whole run [m]
     long every_ = 1;
     double xc_ = 0, Lm_ = 0;
-    // This instant's loads (model x [m], force [N]), where they stand on the rail, and the force
-    // times the element's shape vector there.
+    // This instant's loads (model x [m], force [N]), where they stand on the rail, the element's
+    // shape vector there and the force times it.
     struct Located {
         fem::RailPoint p;
-        fem::Vec4 Pn;
+        fem::Vec4 n, Pn;
     };
     std::vector<std::pair<double, double>> loads_;
     std::vector<Located> located_;

@@ -260,3 +260,59 @@ TEST_CASE("recording near the wheels: the AVX2 and baseline passes give the same
     CHECK(compared == 2 * 61 * 8); // the paper case's 61 sleepers, twice
     CHECK(differing == 0);
 }
+
+TEST_CASE("recording: the section columns follow the moving window as it shifts", "[study]") {
+    // A section's point on the rail is located once per origin of the model. Under the moving
+    // window the origin moves: the series at the centre sleeper (a rail node) must equal the rail
+    // deflection and moment the snapshots compute at that node from scratch at the same step.
+    const auto c = load("paper_dynamic.ini", {"solver.window=on"});
+    const double dt = study::setup_run(c).dt;
+    const auto r = study::run_dynamic(c, {}, dt, study::Recording::near_wheels);
+    REQUIRE_FALSE(r.partial);
+    REQUIRE(r.snapshots.size() == static_cast<std::size_t>(r.steps + 1));
+    auto column = [&r](const std::string& name) {
+        for (std::size_t i = 0; i < r.columns.size(); ++i)
+            if (r.columns[i] == name) return i;
+        FAIL("no column " << name);
+        return std::size_t{0};
+    };
+    const std::size_t cw = column("rail_deflection_x0_m"), cm = column("rail_moment_x0_Nm");
+    const long every = c.output.every;
+    double w_peak = 0, m_peak = 0;
+    for (const auto& sn : r.snapshots)
+        for (std::size_t n = 0; n < sn.rail_w.size(); ++n) {
+            w_peak = std::max(w_peak, std::abs(sn.rail_w[n]));
+            m_peak = std::max(m_peak, std::abs(sn.rail_M[n]));
+        }
+    REQUIRE(w_peak > 1e-4); // a response to compare: the wheel's deflection is about a millimetre
+    int compared = 0, outside = 0;
+    double m_diff = 0;           // the largest moment difference / the peak moment
+    std::vector<double> origins; // the model's first rail node from the centre sleeper, per row
+    for (std::size_t i = 0; i < r.series.size(); ++i) {
+        const auto& sn = r.snapshots[i * static_cast<std::size_t>(every)];
+        REQUIRE(sn.t == r.series[i][0]);
+        // the node at the centre sleeper, if the window covers it (the rail x are from it)
+        std::size_t node = sn.rail_x.size();
+        for (std::size_t n = 0; n < sn.rail_x.size(); ++n)
+            if (std::abs(sn.rail_x[n]) < 1e-9) node = n;
+        if (node == sn.rail_x.size()) {
+            ++outside;
+            CHECK(std::isnan(r.series[i][cw]));
+            continue;
+        }
+        ++compared;
+        if (origins.empty() || origins.back() != sn.rail_x.front())
+            origins.push_back(sn.rail_x.front());
+        // the same node, located from x by the section and by its index in the snapshot: xi
+        // differs by a rounding of x / element length at most, 1e-9 of the peaks bounds that
+        CHECK(std::abs(r.series[i][cw] - sn.rail_w[node]) <= 1e-9 * w_peak);
+        m_diff = std::max(m_diff, std::abs(r.series[i][cm] - sn.rail_M[node]) / m_peak);
+    }
+    CHECK(compared > 100);
+    CHECK(origins.size() >= 3); // the window shifted at least twice while it covered the section
+    // The section and the snapshot may take the node's moment from the elements on either side,
+    // whose end moments differ by the discretisation (measured 2.9e-4 of the peak); a point left
+    // where the window stood before a shift would be a bay or more off, tens of percent.
+    CHECK(m_diff <= 1e-3);
+    INFO("rows outside the window " << outside);
+}
