@@ -353,13 +353,18 @@ void BM_PaperRun(benchmark::State& st) {
 }
 
 // A whole `trackdyn run` against its stepping alone, in the same binary: range(0) the case
-// (0: cases/paper_dynamic.ini, 1: cases/sweep_montecarlo.ini), range(1) 0 for the stepping
+// (0: cases/paper_dynamic.ini, 1: cases/sweep_montecarlo.ini, 2: cases/halfcar_dip.ini),
+// range(1) 0 for the stepping
 // alone (the model, integrator, start and steps of run_dynamic, no recorder), 1 for the whole
 // run_dynamic (setup, static seat load, recording), 2 for the same recording every sleeper at
 // every step (study::Recording::everything). ns per DOF-step of CPU time; the ratio of the whole
 // run to the stepping is what recording costs.
 void BM_Run(benchmark::State& st) {
-    const char* file = st.range(0) == 0 ? "paper_dynamic.ini" : "sweep_montecarlo.ini";
+    // The paper's case (one wheel), the Monte Carlo case (a random profile: no settling test)
+    // and the half car (two wheels: two near ranges and a loaded element each).
+    const char* file = st.range(0) == 0   ? "paper_dynamic.ini"
+                       : st.range(0) == 1 ? "sweep_montecarlo.ini"
+                                          : "halfcar_dip.ini";
     const bool whole = st.range(1) != 0;
     const auto rec =
         st.range(1) == 2 ? td::study::Recording::everything : td::study::Recording::near_wheels;
@@ -451,6 +456,9 @@ BENCHMARK(BM_Run)
     ->Args({1, 0})
     ->Args({1, 1})
     ->Args({1, 2})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({2, 2})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Throughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -39,7 +39,7 @@ struct SeatView {
     const double *uk, *uc, *lk, *lc, *sx;
     double uk0, uc0, lk0, lc0; // every seat's coefficients when they are all the same
     // 1 where rail = d0, sleeper = d0 + 2 and d2 = d0 + 3 (a seat at the first node of its element,
-    // the sleeper's DOF numbered after the node's): the seat's values lie side by side.
+    // the sleeper's DOF numbered after the node's): the seat's five values lie side by side.
     const unsigned char* packed;
 };
 struct MomentRows {
@@ -140,18 +140,16 @@ void seat_values_baseline(const SeatView& s, const MomentRows& r, int lo, int n,
     seat_values_body<Damped, L, Varied>(s, r, lo, n, u, v, a, pad, bal, w, M);
 }
 #if defined(TRACKDYN_SIMD_X86)
-// x[d[i]] to x[d[i] + 3] for i = 0 to 3, one load each, transposed: c0 holds x[d[i]] in lane i, c1
-// x[d[i] + 1], c2 x[d[i] + 2], c3 x[d[i] + 3].
-TRACKDYN_SIMD_AVX2 TRACKDYN_SIMD_INLINE void packed_rows(const double* x, const int* d, __m256d& c0,
-                                                         __m256d& c1, __m256d& c2, __m256d& c3) {
-    const __m256d r0 = _mm256_loadu_pd(x + d[0]), r1 = _mm256_loadu_pd(x + d[1]),
-                  r2 = _mm256_loadu_pd(x + d[2]), r3 = _mm256_loadu_pd(x + d[3]);
-    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
-                  t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
-    c0 = _mm256_permute2f128_pd(t0, t2, 0x20);
-    c1 = _mm256_permute2f128_pd(t1, t3, 0x20);
-    c2 = _mm256_permute2f128_pd(t0, t2, 0x31);
-    c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+// x[d[i] + o] and x[d[i] + o + 1] for i = 0 to 3, two values per load: lo holds x[d[i] + o] in
+// lane i, hi x[d[i] + o + 1].
+TRACKDYN_SIMD_AVX2 TRACKDYN_SIMD_INLINE void packed_pairs(const double* x, const int* d, int o,
+                                                          __m256d& lo, __m256d& hi) {
+    const __m256d p = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(x + d[0] + o)),
+                                           _mm_loadu_pd(x + d[2] + o), 1);
+    const __m256d q = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(x + d[1] + o)),
+                                           _mm_loadu_pd(x + d[3] + o), 1);
+    lo = _mm256_unpacklo_pd(p, q);
+    hi = _mm256_unpackhi_pd(p, q);
 }
 
 // The common track (an undamped rail, every stack from the sleeper to the ground, the same
@@ -182,15 +180,19 @@ TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRow
         const int j = lo + i;
         __m256d ur, us, vr, vs, u0, u1, u2, u3, a0, a1, a2, a3;
         if (s.packed[j] & s.packed[j + 1] & s.packed[j + 2] & s.packed[j + 3]) {
-            // Each seat's rail w, theta, sleeper w and the next node's w are x[d0] to x[d0 + 3]:
-            // one load per sleeper and a 4 x 4 transpose give the same values as the gathers.
-            __m256d unused_v1, unused_v3, a_sleeper;
-            packed_rows(u, s.d0 + j, u0, u1, us, u2);
-            packed_rows(v, s.d0 + j, vr, unused_v1, vs, unused_v3);
-            packed_rows(a, s.d0 + j, a0, a1, a_sleeper, a2);
+            // Each seat's rail w, theta, sleeper w and the next node's w, theta are x[d0] to
+            // x[d0 + 4]: loaded two at a time, they are the same values as the gathers.
+            const int* d = s.d0 + j;
+            __m256d skip;
+            packed_pairs(u, d, 0, u0, u1);
+            packed_pairs(u, d, 2, us, u2);
+            packed_pairs(u, d, 3, skip, u3);
+            packed_pairs(v, d, 0, vr, skip);
+            packed_pairs(v, d, 2, vs, skip);
+            packed_pairs(a, d, 0, a0, a1);
+            packed_pairs(a, d, 2, skip, a2);
+            packed_pairs(a, d, 3, skip, a3);
             ur = u0;
-            u3 = TD_GATHER(u, s.d2, 1);
-            a3 = TD_GATHER(a, s.d2, 1);
         } else {
             ur = TD_GATHER(u, s.rail, 0);
             us = TD_GATHER(u, s.sleeper, 0);
