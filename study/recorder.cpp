@@ -41,6 +41,7 @@ struct SeatView {
     // 1 where rail = d0, sleeper = d0 + 2 and d2 = d0 + 3 (a seat at the first node of its element,
     // the sleeper's DOF numbered after the node's): the seat's five values lie side by side.
     const unsigned char* packed;
+    int count; // the seats
 };
 struct MomentRows {
     double k[2][4], m[2][4], c[2][4];
@@ -131,6 +132,8 @@ TRACKDYN_SIMD_INLINE void envelope_body(double* const* env, int jr, int n, const
     }
 }
 
+// The outputs hold a value per seat from index 0 (sleeper lo): the four-lane pass may write up to
+// three values past n.
 using SeatValues = void (*)(const SeatView&, const MomentRows&, int, int, const double*,
                             const double*, const double*, double*, double*, double*, double*);
 template <bool Damped, Layers L, bool Varied>
@@ -175,8 +178,11 @@ TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRow
     const __m256d zero = _mm256_setzero_pd();
     const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
     const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    // A last group of fewer than four within the range also goes four at a time when the track
+    // has the seats beyond it: the extra lanes are computed from those seats and written past n
+    // into the scratch arrays (which hold a value per seat), where nothing reads them.
     int i = 0;
-    for (; i + 4 <= n; i += 4) {
+    for (; i + 4 <= n || (i < n && lo + i + 4 <= s.count); i += 4) {
         const int j = lo + i;
         __m256d ur, us, vr, vs, u0, u1, u2, u3, a0, a1, a2, a3;
         if (s.packed[j] & s.packed[j + 1] & s.packed[j + 2] & s.packed[j + 3]) {
@@ -235,8 +241,9 @@ TRACKDYN_SIMD_AVX2 void seat_values_ground_x4(const SeatView& s, const MomentRow
 #undef TD_SUB
 #undef TD_GATHER
 #undef TD_DOT
-    seat_values_body<false, Layers::ground, false>(s, r, lo + i, n - i, u, v, a, pad + i, bal + i,
-                                                   w + i, M + i);
+    if (i < n)
+        seat_values_body<false, Layers::ground, false>(s, r, lo + i, n - i, u, v, a, pad + i,
+                                                       bal + i, w + i, M + i);
 }
 #endif
 
@@ -329,6 +336,7 @@ Recorder::Recorder(const Case& c, const RunSetup& s, const fem::TrackModel& tm,
                         " s): a snapshot can only be taken at a step; give at least the time step");
     check_series_budget(c);
     for (const auto& col : columns_) r.columns.push_back(col.name);
+    build_pass();
 }
 
 // Where the envelopes are updated at every step: within near_decay_lengths pi / beta of a wheel,
@@ -751,6 +759,55 @@ void Recorder::update_sleeper(const Instant& in, int j, int jr) {
     env_[7][k] = std::min(env_[7][k], now.M_min);
 }
 
+// What the one-pass update of a range reads, constant over a run: the seat arrays, the moment's
+// rows of the rail element, the passes for this track and instruction set, the envelope arrays.
+struct Recorder::Pass {
+    SeatView sv;
+    MomentRows mr;
+    SeatValues seat;
+    void (*envelope)(double* const*, int, int, const double*, const double*, const double*,
+                     const double*);
+    double* env[8];
+};
+
+void Recorder::build_pass() {
+    if (!kelvin_) return;
+    auto p = std::make_shared<Pass>();
+    const auto& s0 = seats_.front();
+    p->sv = {s_rail_.data(),
+             s_sleeper_.data(),
+             s_top_.data(),
+             s_below_.data(),
+             s_d0_.data(),
+             s_d2_.data(),
+             s_uk_.data(),
+             s_uc_.data(),
+             s_lk_.data(),
+             s_lc_.data(),
+             s_sx_.data(),
+             s0.upper_k,
+             s0.upper_c,
+             s0.lower_k,
+             s0.lower_c,
+             s_packed_.data(),
+             static_cast<int>(seats_.size())};
+    for (int i = 0; i < 2; ++i)
+        for (int c = 0; c < 4; ++c) {
+            p->mr.k[i][c] = ke_(i, c);
+            p->mr.m[i][c] = me_(i, c);
+            p->mr.c[i][c] = ce_(i, c);
+        }
+    const bool avx2 = fem::simd::current() == fem::simd::Isa::Avx2;
+    const Layers layers = usp_                            ? Layers::general
+                          : below_ground_ && !below_node_ ? Layers::ground
+                          : below_node_ && !below_ground_ ? Layers::node
+                                                          : Layers::general;
+    p->seat = seat_values(avx2, rail_damped_, layers, varied_);
+    p->envelope = avx2 ? envelope_avx2 : envelope_baseline;
+    for (std::size_t f = 0; f < env_.size(); ++f) p->env[f] = env_[f].data();
+    pass_ = std::move(p);
+}
+
 void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
     lo = std::max(lo, -shift); // the route's sleepers only (a moving window's may lie beyond)
     hi = std::min(hi, s_.track.sleepers - 1 - shift);
@@ -766,27 +823,11 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
         for (int j = lo; j <= hi; ++j) update_sleeper(in, j, j + shift);
         return;
     }
-    const auto& s0 = seats_.front();
-    const SeatView sv{s_rail_.data(), s_sleeper_.data(), s_top_.data(), s_below_.data(),
-                      s_d0_.data(),   s_d2_.data(),      s_uk_.data(),  s_uc_.data(),
-                      s_lk_.data(),   s_lc_.data(),      s_sx_.data(),  s0.upper_k,
-                      s0.upper_c,     s0.lower_k,        s0.lower_c,    s_packed_.data()};
-    MomentRows mr{};
-    for (int i = 0; i < 2; ++i)
-        for (int c = 0; c < 4; ++c) {
-            mr.k[i][c] = ke_(i, c);
-            mr.m[i][c] = me_(i, c);
-            mr.c[i][c] = ce_(i, c);
-        }
     const int n = hi - lo + 1;
-    const bool avx2 = fem::simd::current() == fem::simd::Isa::Avx2;
+    const Pass& ps = *pass_;
     const double *u = in.st.u.data(), *v = in.st.v.data(), *a = in.st.a.data();
-    const Layers layers = usp_                            ? Layers::general
-                          : below_ground_ && !below_node_ ? Layers::ground
-                          : below_node_ && !below_ground_ ? Layers::node
-                                                          : Layers::general;
-    seat_values(avx2, rail_damped_, layers, varied_)(sv, mr, lo, n, u, v, a, now_pad_.data(),
-                                                     now_bal_.data(), now_w_.data(), now_M_.data());
+    ps.seat(ps.sv, ps.mr, lo, n, u, v, a, now_pad_.data(), now_bal_.data(), now_w_.data(),
+            now_M_.data());
     // A sleeper whose moment lies in a loaded element: seat_moment with the wheels' terms.
     for (const auto& l : located_) {
         const auto e = static_cast<std::size_t>(l.p.element);
@@ -794,10 +835,8 @@ void Recorder::update_range(const Instant& in, int lo, int hi, int shift) {
             now_M_[static_cast<std::size_t>(j - lo)] =
                 seat_moment(in.st, seats_[static_cast<std::size_t>(j)]);
     }
-    double* env[8];
-    for (std::size_t f = 0; f < env_.size(); ++f) env[f] = env_[f].data();
-    (avx2 ? envelope_avx2 : envelope_baseline)(env, lo + shift, n, now_pad_.data(), now_bal_.data(),
-                                               now_w_.data(), now_M_.data());
+    ps.envelope(ps.env, lo + shift, n, now_pad_.data(), now_bal_.data(), now_w_.data(),
+                now_M_.data());
 }
 
 void Recorder::near_ranges() {

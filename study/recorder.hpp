@@ -9,6 +9,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ public:
     Recorder(const Case& c, const RunSetup& s, const fem::TrackModel& tm,
              const solver::CoupledModel& model, RunResult& r,
              Recording mode = Recording::near_wheels);
+    // The one pass reads the recorder's own arrays through pointers found once: not copied.
+    Recorder(const Recorder&) = delete;
+    Recorder& operator=(const Recorder&) = delete;
     // Called at the start and after every step k: envelopes, contact losses, and every
     // output.every-th step a time-series row.
     void record(const solver::State& st, long k, double origin);
@@ -50,6 +54,10 @@ private:
     // one pass over the seat arrays (seat_values), otherwise one by one (update_sleeper).
     void update_range(const Instant& in, int lo, int hi, int shift);
     void update_sleeper(const Instant& in, int j, int jr);
+    // The one pass's inputs, found once (kelvin_ only).
+    struct Pass;
+    std::shared_ptr<const Pass> pass_;
+    void build_pass();
     // The sleepers of the model within near_ of a wheel, as merged index ranges.
     void near_ranges();
     // The wheels' loads at this instant in model coordinates, located on the rail.
