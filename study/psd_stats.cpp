@@ -59,6 +59,7 @@ SpectralMoments response_moments(std::span<const double> f, std::span<const doub
         const double a = g0(k), b = g0(k + 1);
         const double wa = 2 * pi * f[k], wb = 2 * pi * f[k + 1];
         m.m0 += 0.5 * d * (a + b);
+        m.m1 += 0.5 * d * (a * wa + b * wb);
         m.m2 += 0.5 * d * (a * wa * wa + b * wb * wb);
     }
     return m;
@@ -66,6 +67,11 @@ SpectralMoments response_moments(std::span<const double> f, std::span<const doub
 
 double zero_crossing_rate(const SpectralMoments& m) {
     return m.m0 > 0 ? std::sqrt(m.m2 / m.m0) / (2 * pi) : 0.0;
+}
+
+double vanmarcke_bandwidth(const SpectralMoments& m) {
+    if (!(m.m0 > 0) || !(m.m2 > 0)) return 0.0;
+    return std::sqrt(std::max(0.0, 1 - m.m1 * m.m1 / (m.m0 * m.m2)));
 }
 
 PeakFactor davenport_peak_factor(double N) {
@@ -194,10 +200,12 @@ SpectralMoments averaged(const Transfer& t, std::span<const double> f, const geo
         if (only >= 0 && static_cast<int>(p) != only) continue;
         const auto m = response_moments(f, t.h2[p], s, v);
         a.m0 += m.m0;
+        a.m1 += m.m1;
         a.m2 += m.m2;
         ++n;
     }
     a.m0 /= n;
+    a.m1 /= n;
     a.m2 /= n;
     return a;
 }
@@ -523,6 +531,7 @@ PsdStatistics psd_statistics(const input::Case& c, bool sleeper_passing) {
         L.sigma_sleeper = std::sqrt(averaged(t, f, spec, v, 0).m0) * scale;
         L.sigma_midspan = bay ? std::sqrt(averaged(t, f, spec, v, mid).m0) * scale : L.sigma;
         L.nu0 = zero_crossing_rate(m);
+        L.q = vanmarcke_bandwidth(m);
         L.peaks = L.nu0 * T;
         // The moments at each position of the bay (one position: the seat under the wheel).
         std::vector<SpectralMoments> mp;
@@ -623,13 +632,19 @@ nlohmann::json psd_summary(const PsdStatistics& s) {
     j["hertz_linear_stiffness_N_per_m"] = s.k_hertz;
     nlohmann::json loads = nlohmann::json::object();
     for (const auto& L : s.loads)
-        loads[L.metric] = {
-            {"static", L.static_value},          {"sigma", L.sigma},
-            {"sigma_sleeper", L.sigma_sleeper},  {"sigma_midspan", L.sigma_midspan},
-            {"zero_crossing_rate_per_s", L.nu0}, {"peaks", L.peaks},
-            {"extreme_mean", L.extreme_mean},    {"extreme_std", L.extreme_std},
-            {"periodic_min", L.periodic_min},    {"periodic_max", L.periodic_max},
-            {"bandwidth_Hz", L.bandwidth},       {"record_sigma_cv", L.record_sigma_cv}};
+        loads[L.metric] = {{"static", L.static_value},
+                           {"sigma", L.sigma},
+                           {"sigma_sleeper", L.sigma_sleeper},
+                           {"sigma_midspan", L.sigma_midspan},
+                           {"zero_crossing_rate_per_s", L.nu0},
+                           {"peaks", L.peaks},
+                           {"extreme_mean", L.extreme_mean},
+                           {"extreme_std", L.extreme_std},
+                           {"periodic_min", L.periodic_min},
+                           {"periodic_max", L.periodic_max},
+                           {"bandwidth_Hz", L.bandwidth},
+                           {"record_sigma_cv", L.record_sigma_cv},
+                           {"bandwidth_q", L.q}};
     j["loads"] = loads;
     j["sleeper_passing"] = s.periodic;
     j["sleeper_passing_run_s"] = s.periodic_run_s;

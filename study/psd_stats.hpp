@@ -19,10 +19,10 @@
 
 namespace trackdyn::study {
 
-// Spectral moments of a stationary response: m0 its variance [u^2], m2 the variance of its time
-// derivative [u^2/s^2].
+// Spectral moments of a stationary response: m0 its variance [u^2], m1 the first moment in
+// angular frequency, int w S df [u^2/s], m2 the variance of its time derivative [u^2/s^2].
 struct SpectralMoments {
-    double m0 = 0, m2 = 0;
+    double m0 = 0, m1 = 0, m2 = 0;
 };
 
 // The temporal one-sided PSD [m^2/Hz] that a wheel at speed v [m/s] sees at f [Hz] on a profile
@@ -42,6 +42,10 @@ SpectralMoments response_moments(std::span<const double> f, std::span<const doub
 // Rice: the mean rate of zero up-crossings of a stationary Gaussian process, sqrt(m2/m0)/(2 pi)
 // [1/s].
 double zero_crossing_rate(const SpectralMoments& m);
+
+// Vanmarcke's bandwidth parameter q = sqrt(1 - m1^2 / (m0 m2)): 0 for a single frequency, near 1
+// for a broad band (0 when m0 or m2 is 0).
+double vanmarcke_bandwidth(const SpectralMoments& m);
 
 // The largest value of a stationary Gaussian process over a duration with N = nu0 T expected
 // up-crossings (N > 1), in standard deviations above the mean, under Davenport's Poisson
@@ -104,6 +108,7 @@ struct PsdLoad {
     double sigma_sleeper = 0;        // ... with the wheel over a sleeper
     double sigma_midspan = 0;        // ... with the wheel at midspan
     double nu0 = 0;                  // zero up-crossing rate [1/s]
+    double q = 0;                    // Vanmarcke's bandwidth parameter of the fluctuation
     double peaks = 0;                // N = nu0 T
     double periodic_min = 0;         // the sleeper-passing response over a bay (smooth track):
     double periodic_max = 0;         // its range [unit] (both static_value without one)

@@ -72,7 +72,8 @@ std::string psd_table_csv(const std::vector<input::Vary>& v, const std::vector<s
     std::ostringstream o;
     for (const auto& x : v) o << x.key << ",";
     o << "metric,static,sigma,sigma_sleeper,sigma_midspan,zero_crossing_rate_per_s,peaks,"
-         "periodic_min,periodic_max,extreme_mean,extreme_std,bandwidth_Hz,record_sigma_cv\n";
+         "periodic_min,periodic_max,extreme_mean,extreme_std,bandwidth_Hz,record_sigma_cv,"
+         "bandwidth_q\n";
     for (std::size_t i = 0; i < cases.size(); ++i) {
         if (cases[i].failed) continue;
         for (const auto& L : stats[i].loads) {
@@ -82,7 +83,7 @@ std::string psd_table_csv(const std::vector<input::Vary>& v, const std::vector<s
               << num(L.sigma_sleeper) << "," << num(L.sigma_midspan) << "," << num(L.nu0) << ","
               << num(L.peaks) << "," << num(L.periodic_min) << "," << num(L.periodic_max) << ","
               << num(L.extreme_mean) << "," << num(L.extreme_std) << "," << num(L.bandwidth) << ","
-              << num(L.record_sigma_cv) << "\n";
+              << num(L.record_sigma_cv) << "," << num(L.q) << "\n";
         }
     }
     return o.str();

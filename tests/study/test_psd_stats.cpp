@@ -395,3 +395,84 @@ TEST_CASE("psd: the record's own level: mean square and maximum over a short rec
     // The mixture's std is 30 % high, many standard errors: the level is already in the model.
     CHECK(mix_std - sd > 10 * se_sd);
 }
+
+TEST_CASE("psd: Vanmarcke's bandwidth parameter of a flat band", "[study][psd]") {
+    // A response PSD flat between fa and fb: m_k proportional to (wb^(k+1) - wa^(k+1)) / (k + 1),
+    // so q^2 = 1 - 3 (fa + fb)^2 / (4 (fa^2 + fa fb + fb^2)) in closed form.
+    const auto S = geometry::spectrum_table({1e-6, 1e6}, {1e18, 1e-30});
+    const double v = 50;
+    for (const auto [fa, fb] : {std::array{20.0, 60.0}, std::array{40.0, 44.0}}) {
+        const auto f = study::band_frequencies(v, v / fb, v / fa, 400);
+        std::vector<double> h2(f.size());
+        for (std::size_t i = 0; i < f.size(); ++i)
+            h2[i] = 1 / study::irregularity_psd_hz(S, v, f[i]); // a flat response PSD
+        const auto m = study::response_moments(f, h2, S, v);
+        const double q =
+            std::sqrt(1 - 3 * (fa + fb) * (fa + fb) / (4 * (fa * fa + fa * fb + fb * fb)));
+        INFO("band " << fa << " to " << fb << " Hz");
+        // The trapezoidal rule in ln f on 400 points per decade: a relative error of some 1e-6 in
+        // m0, m1, m2, amplified in 1 - m1^2 / (m0 m2) by the narrow band's small q^2 (7.6e-4).
+        CHECK(study::vanmarcke_bandwidth(m) == Approx(q).epsilon(fb - fa > 10 ? 1e-4 : 2e-2));
+    }
+    CHECK(study::vanmarcke_bandwidth({}) == 0);
+}
+
+TEST_CASE("psd: the maximum over a short record of a narrow-band process against a simulation",
+          "[study][psd]") {
+    // The contact force of the Monte Carlo case at 300 km/h: a band of Vanmarcke's q = 0.22 around
+    // 43 Hz, about 13 zero up-crossings over its 0.3 s run. Here: 100 cosines of equal amplitude
+    // (unit variance) at random frequencies, uniform in 25 to 65 Hz (a flat band, q = 0.249,
+    // nu0 = sqrt((fb^3 - fa^3) / (3 (fb - fa))) = 46.5 Hz), random phases, over T = 0.3 s, the
+    // largest value of each of 3000 records (sampled at 4 kHz), against maximum_distribution
+    // (Poisson up-crossings) and against Vanmarcke's (1975) clumping correction of the rate,
+    // nu(u) (1 - exp(-sqrt(pi / 2) q^1.2 u)) / (1 - exp(-u^2 / 2)), integrated here.
+    const double fa = 25, fb = 65, T = 0.3, dt = 1 / 4000.0;
+    const int M = 100, R = 3000;
+    const double q = std::sqrt(1 - 3 * (fa + fb) * (fa + fb) / (4 * (fa * fa + fa * fb + fb * fb)));
+    const double nu0 = std::sqrt((fb * fb * fb - fa * fa * fa) / (3 * (fb - fa)));
+    std::mt19937_64 rng(11);
+    auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    const auto steps = static_cast<int>(std::lround(T / dt));
+    std::vector<double> maxima;
+    std::vector<cplx> z(M), rot(M);
+    for (int r = 0; r < R; ++r) {
+        for (std::size_t j = 0; j < static_cast<std::size_t>(M); ++j) {
+            z[j] = std::polar(std::sqrt(2.0 / M), 2 * pi * unit());
+            rot[j] = std::polar(1.0, 2 * pi * (fa + (fb - fa) * unit()) * dt);
+        }
+        double mx = -1e300;
+        for (int k = 0; k <= steps; ++k) {
+            double x = 0;
+            for (auto j = 0u; j < z.size(); ++j) {
+                x += z[j].real();
+                z[j] *= rot[j];
+            }
+            mx = std::max(mx, x);
+        }
+        maxima.push_back(mx);
+    }
+    double mean = 0, var = 0;
+    for (double x : maxima) mean += x / R;
+    for (double x : maxima) var += (x - mean) * (x - mean) / (R - 1);
+    const double se = std::sqrt(var / R);
+    const auto d = study::maximum_distribution({{0.0}, {0.0}, {1.0}, {2 * pi * nu0}}, T);
+    // Vanmarcke: P(max < u) = exp(-nu0 T exp(-u^2/2) c(u)), mean = int_0^12 (1 - P) du (P(0) ~ 0).
+    double vm = 0;
+    const int n = 24000;
+    for (int i = 0; i <= n; ++i) {
+        const double u = 12.0 * i / n;
+        const double c = u > 0 ? (1 - std::exp(-std::sqrt(pi / 2) * std::pow(q, 1.2) * u)) /
+                                     (1 - std::exp(-u * u / 2))
+                               : 0.0;
+        const double P = std::exp(-nu0 * T * std::exp(-u * u / 2) * c);
+        vm += (i == 0 || i == n ? 0.5 : 1.0) * (1 - P) * 12.0 / n;
+    }
+    INFO("q = " << q << ", N = " << nu0 * T << "; simulated mean maximum " << mean << " +- " << se
+                << "; Poisson " << d.mean << "; Vanmarcke " << vm);
+    // Over so short a record the Poisson model holds for this band: within three standard errors
+    // of the simulated mean plus 0.01 (the 4 kHz sampling misses the top of a 65 Hz peak by
+    // under 0.1 % of it).
+    CHECK(std::abs(d.mean - mean) < 3 * se + 0.01);
+    // Vanmarcke's correction, made for long records, puts the mean maximum far too low.
+    CHECK(mean - vm > 10 * se);
+}
