@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#ifdef TRACKDYN_SIMD_X86
+#include <emmintrin.h>
+#endif
 
 namespace trackdyn::fem {
 
@@ -52,11 +55,18 @@ namespace {
 // Node i gathers the rows of its left element (rows 2, 3) and right element (rows 0, 1). Inside
 // the chain the node's own coefficients of both elements are summed first (12 products per node
 // instead of 16); the end nodes have one element each.
-template <bool Add>
+struct NoHook {
+    double operator()(int, double yw) const { return yw; }
+};
+// Node i's w row (DOF d) receives hook(d, chain value) (called for the nodes in order): the
+// chain value plus the node's link terms, added in registers.
+template <bool Add, class Hook = NoHook>
 TRACKDYN_SIMD_INLINE void chain(const Eigen::Matrix4d& m, const int* node_dof, int nn,
-                                const double* x, double* y, int i0 = 0, int i1 = -1) {
+                                const double* x, double* y, int i0 = 0, int i1 = -1,
+                                Hook&& hook = Hook{}) {
     if (i1 < 0) i1 = nn; // nodes [i0, i1)
     auto put = [&](int d, double yw, double yt) {
+        yw = hook(d, yw);
         if constexpr (Add) {
             y[d] += yw;
             y[d + 1] += yt;
@@ -191,6 +201,162 @@ TRACKDYN_SUM_KERNEL(baseline, )
 TRACKDYN_SUM_KERNEL(avx2, TRACKDYN_SIMD_AVX2)
 #undef TRACKDYN_SUM_KERNEL
 
+namespace {
+struct UniformData {
+    const Eigen::Matrix4d* ma;
+    const int* nd;
+    int nn, period;
+    SumOperator::Seat seat;
+};
+} // namespace
+
+namespace {
+// Nodes [i0, i1): A's chain, and at each period's first node (the rail seat, DOF d) its links:
+// A's 1x1 block a1 on the sleeper row d + o, B's link b2 between d and d + o and B's 1x1 block
+// b1 on d + o. The sums are those of the blocked kernel, in its order: the seat row gets
+// chain + f, the sleeper row ((0 + a1 x) - f) + b1 z. Inside the chain a node's two rows are one
+// pair of lanes (each lane the scalar chain's products and sums in the same order), and f enters
+// the w lane only.
+TRACKDYN_SIMD_INLINE void uniform(const UniformData& s, int i0, int i1, const double* __restrict x,
+                                  const double* __restrict z, double* __restrict y) {
+    const int p = s.period, o = s.seat.o, nn = s.nn;
+    const double ka = s.seat.a1, kb = s.seat.b2, kc = s.seat.b1;
+    int c = i0 % p;
+    auto link = [&](int d) { // the seat's links; returns f
+        const double zs = z[d + o];
+        const double f = kb * (z[d] - zs);
+        y[d + o] = ((0.0 + ka * x[d + o]) - f) + kc * zs;
+        return f;
+    };
+    auto seat = [&](int d, double yw) {
+        if (c == 0) yw += link(d);
+        c = c + 1 == p ? 0 : c + 1;
+        return yw;
+    };
+    const Eigen::Matrix4d& m = *s.ma;
+    if (i0 == 0) chain<false>(m, s.nd, nn, x, y, 0, 1, seat);
+    const int ib = i0 > 1 ? i0 : 1, ie = i1 < nn - 1 ? i1 : nn - 1;
+#ifdef TRACKDYN_SIMD_X86
+    const __m128d L0 = _mm_set_pd(m(3, 0), m(2, 0)), L1 = _mm_set_pd(m(3, 1), m(2, 1));
+    const __m128d D0 = _mm_set_pd(m(3, 2) + m(1, 0), m(2, 2) + m(0, 0)),
+                  D1 = _mm_set_pd(m(3, 3) + m(1, 1), m(2, 3) + m(0, 1));
+    const __m128d R0 = _mm_set_pd(m(1, 2), m(0, 2)), R1 = _mm_set_pd(m(1, 3), m(0, 3));
+    const int* nd = s.nd;
+    for (int i = ib; i < ie; ++i) {
+        const int l = nd[i - 1], d = nd[i], r = nd[i + 1];
+        const __m128d xl = _mm_loadu_pd(x + l), xd = _mm_loadu_pd(x + d), xr = _mm_loadu_pd(x + r);
+        const __m128d sl = _mm_add_pd(_mm_mul_pd(L0, _mm_unpacklo_pd(xl, xl)),
+                                      _mm_mul_pd(L1, _mm_unpackhi_pd(xl, xl)));
+        const __m128d sd = _mm_add_pd(_mm_mul_pd(D0, _mm_unpacklo_pd(xd, xd)),
+                                      _mm_mul_pd(D1, _mm_unpackhi_pd(xd, xd)));
+        const __m128d sr = _mm_add_pd(_mm_mul_pd(R0, _mm_unpacklo_pd(xr, xr)),
+                                      _mm_mul_pd(R1, _mm_unpackhi_pd(xr, xr)));
+        __m128d out = _mm_add_pd(_mm_add_pd(sl, sd), sr);
+        if (c == 0) out = _mm_add_sd(out, _mm_set_sd(link(d)));
+        c = c + 1 == p ? 0 : c + 1;
+        _mm_storeu_pd(y + d, out);
+    }
+#else
+    chain<false>(m, s.nd, nn, x, y, ib, ie, seat);
+#endif
+    if (i1 == nn) chain<false>(m, s.nd, nn, x, y, nn - 1, nn, seat);
+}
+void uniform_baseline(const UniformData& s, int i0, int i1, const double* x, const double* z,
+                      double* y) {
+    uniform(s, i0, i1, x, z, y);
+}
+TRACKDYN_SIMD_AVX2 void uniform_avx2(const UniformData& s, int i0, int i1, const double* x,
+                                     const double* z, double* y) {
+    uniform(s, i0, i1, x, z, y);
+}
+} // namespace
+
+namespace {
+// The entries of `list` by node (stable): node i's are idx[start[i] .. start[i + 1]). False when
+// an entry's rows belong to two nodes.
+template <class T, class Rows>
+bool by_node(const std::vector<T>& list, const std::vector<int>& node_of_row, int nn, Rows rows,
+             std::vector<int>& start, std::vector<int>& idx) {
+    start.assign(static_cast<std::size_t>(nn) + 1, 0);
+    std::vector<int> node(list.size());
+    for (std::size_t e = 0; e < list.size(); ++e) {
+        const auto [r0, r1] = rows(list[e]);
+        node[e] = node_of_row[r0];
+        if (node_of_row[r1] != node[e]) return false;
+        ++start[node[e] + 1];
+    }
+    for (int i = 0; i < nn; ++i) start[i + 1] += start[i];
+    idx.assign(list.size(), 0);
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t e = 0; e < list.size(); ++e) idx[fill[node[e]]++] = static_cast<int>(e);
+    return true;
+}
+} // namespace
+
+void SumOperator::find_period(const std::vector<int>& node_of_row) {
+    if (!b_.e4_.empty()) return; // B's chain would make the per-node pass a fused M + C kernel
+    const int nn = static_cast<int>(a_.node_dof_.size());
+    const auto& nd = a_.node_dof_;
+    using E2 = BlockOperator::E2;
+    using E1 = BlockOperator::E1;
+    auto rows2 = [](const E2& e) { return std::pair{e.d[0], e.d[1]}; };
+    auto rows1 = [](const E1& e) { return std::pair{e.d, e.d}; };
+    auto rows0 = [](int d) { return std::pair{d, d}; };
+    std::vector<int> s_off, i_off, s_a2, i_a2, s_a1, i_a1, s_b2, i_b2, s_b1, i_b1;
+    if (!by_node(a_.off_chain_, node_of_row, nn, rows0, s_off, i_off) ||
+        !by_node(a_.e2_, node_of_row, nn, rows2, s_a2, i_a2) ||
+        !by_node(a_.e1_, node_of_row, nn, rows1, s_a1, i_a1) ||
+        !by_node(b_.e2_, node_of_row, nn, rows2, s_b2, i_b2) ||
+        !by_node(b_.e1_, node_of_row, nn, rows1, s_b1, i_b1))
+        return;
+    // Node i's entries equal node j's, at the same offsets from each node's first DOF.
+    auto same = [&](int i, int j) {
+        auto eq = [&](const std::vector<int>& st, const std::vector<int>& ix, auto&& equal) {
+            if (st[i + 1] - st[i] != st[j + 1] - st[j]) return false;
+            for (int q = 0; q < st[i + 1] - st[i]; ++q)
+                if (!equal(ix[st[i] + q], ix[st[j] + q])) return false;
+            return true;
+        };
+        const int di = nd[i], dj = nd[j];
+        auto eq2 = [&](const std::vector<E2>& l) {
+            return [&](int p, int q) {
+                return l[p].k == l[q].k && l[p].d[0] - di == l[q].d[0] - dj &&
+                       l[p].d[1] - di == l[q].d[1] - dj;
+            };
+        };
+        auto eq1 = [&](const std::vector<E1>& l) {
+            return [&](int p, int q) { return l[p].k == l[q].k && l[p].d - di == l[q].d - dj; };
+        };
+        const auto& off = a_.off_chain_;
+        return eq(s_off, i_off, [&](int p, int q) { return off[p] - di == off[q] - dj; }) &&
+               eq(s_a2, i_a2, eq2(a_.e2_)) && eq(s_a1, i_a1, eq1(a_.e1_)) &&
+               eq(s_b2, i_b2, eq2(b_.e2_)) && eq(s_b1, i_b1, eq1(b_.e1_));
+    };
+    int period = 0;
+    for (int p = 1; p <= std::min(nn, 64) && period == 0; ++p) {
+        bool ok = true;
+        for (int i = p; i < nn && ok; ++i) ok = same(i, i % p);
+        if (ok) period = p;
+    }
+    if (period == 0) return;
+    // The rail-seat pattern (a sleeper under the period's first node; the track of the
+    // benchmarks and the bundled cases): the period's other nodes have no links; the first has
+    // one off-chain row d + o, A's 1x1 block there, B's link from d to it and B's 1x1 block there.
+    for (int c = 1; c < period; ++c)
+        if (s_off[c + 1] != s_off[c] || s_a2[c + 1] != s_a2[c] || s_a1[c + 1] != s_a1[c] ||
+            s_b2[c + 1] != s_b2[c] || s_b1[c + 1] != s_b1[c])
+            return;
+    if (s_off[1] != 1 || s_a2[1] != 0 || s_a1[1] != 1 || s_b2[1] != 1 || s_b1[1] != 1) return;
+    const int d = nd[0], o = a_.off_chain_[i_off[0]] - d;
+    const auto& ea = a_.e1_[i_a1[0]];
+    const auto& eb = b_.e2_[i_b2[0]];
+    const auto& ec = b_.e1_[i_b1[0]];
+    if (o <= 1 || ea.d - d != o || eb.d[0] != d || eb.d[1] - d != o || ec.d - d != o) return;
+    seat_ = {o, ea.k, eb.k, ec.k};
+    period_ = period;
+    uniform_ = true;
+}
+
 SumOperator::SumOperator(const BlockOperator& a, const BlockOperator& b) : a_(a), b_(b) {
     const int nn = static_cast<int>(a.node_dof_.size());
     b_chain_ = b.chain_ && b.node_dof_ == a.node_dof_;
@@ -263,6 +429,7 @@ SumOperator::SumOperator(const BlockOperator& a, const BlockOperator& b) : a_(a)
         ready_end_.push_back(ends[k] < nn ? std::min(n, a.node_dof_[ends[k]] + 2) : n);
     }
     blocks_ = std::move(bl);
+    find_period(node_of_row);
 }
 
 void SumOperator::apply(const double* x, const double* z, double* y) const {
@@ -289,11 +456,19 @@ void SumOperator::apply(const double* x, const double* z, double* y, Ready ready
                     blocks_.data(),
                     static_cast<int>(blocks_.size())};
     const bool avx2 = simd::current() == simd::Isa::Avx2;
+    const UniformData us{s.ma, s.nd, s.nn, period_, seat_};
     auto run = [&](int k0, int k1) {
-        if (avx2)
+        if (uniform_) {
+            const int i0 = k0 > 0 ? blocks_[k0 - 1].node_end : 0, i1 = blocks_[k1 - 1].node_end;
+            if (avx2)
+                uniform_avx2(us, i0, i1, x, z, y);
+            else
+                uniform_baseline(us, i0, i1, x, z, y);
+        } else if (avx2) {
             sum_avx2(s, k0, k1, x, z, y);
-        else
+        } else {
             sum_baseline(s, k0, k1, x, z, y);
+        }
     };
     if (!ready) {
         run(0, s.nblocks);

@@ -73,6 +73,17 @@ public:
     void apply(const double* x, const double* z, double* y, Ready ready, void* context) const;
     bool fused() const { return fused_; }
     int block_count() const { return static_cast<int>(blocks_.size()); }
+    // A track of equal bays whose B has no 4x4 blocks and whose links are the rail seat's (per
+    // bay: a sleeper row below the bay's first rail node, its mass in A, the pad link from the
+    // node's w row to it and the sleeper's support in B, the same coefficients in every bay):
+    // the links are then applied inside the chain's node loop, in registers, instead of a pass
+    // over the scattered lists, with the same terms in the same order in each row.
+    bool uniform() const { return uniform_; }
+    int period() const { return period_; } // rail nodes per bay (0 when not uniform)
+    struct Seat {
+        int o;             // the sleeper row's offset from the rail-seat node's first DOF
+        double a1, b2, b1; // A's 1x1 block, B's link, B's 1x1 block
+    };
 
     // The ends of block k's ranges (each begins where block k - 1's ends).
     struct Block {
@@ -86,6 +97,10 @@ private:
     bool b_chain_ = false;
     std::vector<Block> blocks_;
     std::vector<int> ready_end_; // rows of x and z block k reads: [0, ready_end_[k])
+    void find_period(const std::vector<int>& node_of_row);
+    bool uniform_ = false;
+    int period_ = 0;
+    Seat seat_{};
 };
 
 } // namespace trackdyn::fem

@@ -208,8 +208,12 @@ void Newmark::step() {
                 pc[j] = g1 * (c1 * uu[j] - b1 * vv[j] - b2 * aa[j]) + al * vv[j];
             }
         }
-        Mop_.apply(pm_.data(), r_.data()); // r = M pm + C pc
-        Cop_.apply_add(pc_.data(), r_.data());
+        if (MCop_.uniform()) { // r = M pm + C pc, in one pass on a track of equal bays
+            MCop_.apply(pm_.data(), pc_.data(), r_.data());
+        } else {
+            Mop_.apply(pm_.data(), r_.data());
+            Cop_.apply_add(pc_.data(), r_.data());
+        }
     }
     rhs_ready_ = false;
     r_ready_ = false;

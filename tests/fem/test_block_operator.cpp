@@ -42,11 +42,13 @@ TEST_CASE("block operator equals the assembled sparse matrices", "[fem][block]")
 
 TEST_CASE("the fused M and C product equals the two passes to the last bit", "[fem][block]") {
     // 0: shear-coupled ballast masses and a Rayleigh-damped rail (links across every bay: one
-    // block; C has the rail's chain); 1: a plain ballasted track (several blocks).
-    const int kind = GENERATE(0, 1);
+    // block; C has the rail's chain); 1: a plain ballasted track (several blocks); 2: the same
+    // with equal bays (the rail-seat kernel); 3: equal bays with ballast masses and an
+    // under-sleeper pad (more links per bay than the rail seat's: the blocked kernel).
+    const int kind = GENERATE(0, 1, 2, 3);
     fem::TrackSpec t;
     t.sleepers = kind == 0 ? 31 : 150;
-    t.elements_per_bay = kind == 0 ? 3 : 5;
+    t.elements_per_bay = kind == 0 ? 3 : kind == 3 ? 4 : 5;
     fem::SupportStack s;
     s.subgrade_k = 90e6;
     s.subgrade_c = 20e3;
@@ -57,14 +59,21 @@ TEST_CASE("the fused M and C product equals the two passes to the last bit", "[f
         s.shear_k = 3e7;
         s.shear_c = 1e3;
     }
+    if (kind == 3) {
+        s.ballast_m = 400;
+        s.usp_k = 80e6;
+        s.usp_c = 5e3;
+    }
     t.supports.assign(t.sleepers, s);
-    t.supports[7].pad_c = 1.5e5;
+    if (kind < 2) t.supports[7].pad_c = 1.5e5;
     const fem::TrackModel m(t);
     const int n = m.dofs();
     const fem::BlockOperator M(m, fem::Matrix::M), C(m, fem::Matrix::C);
     const fem::SumOperator MC(M, C);
     REQUIRE(MC.fused());
     CHECK((kind == 0 ? MC.block_count() == 1 : MC.block_count() > 1));
+    CHECK(MC.uniform() == (kind == 2));
+    if (MC.uniform()) CHECK(MC.period() == t.elements_per_bay);
     const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -3, 5).array().cos();
     const Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(n, -2, 7).array().sin();
     Eigen::VectorXd ref(n);
