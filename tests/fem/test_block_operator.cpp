@@ -1,5 +1,6 @@
 // The matrix-free operator must be the assembled matrix: same products as the sparse M and C.
 #include "fem/block_operator.hpp"
+#include "fem/simd.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -106,4 +107,37 @@ TEST_CASE("the fused M and C product equals the two passes to the last bit", "[f
     CHECK(f.next == n);
     CHECK(f.y_behind);
     CHECK(f.y == ref);
+}
+
+TEST_CASE("the rail-seat kernel gives the same bits with AVX2 and with the baseline instructions",
+          "[fem][block]") {
+    if (!fem::simd::supported(fem::simd::Isa::Avx2)) return; // nothing to compare on this CPU
+    fem::TrackSpec t;
+    t.sleepers = 90;
+    t.elements_per_bay = 4;
+    fem::SupportStack s;
+    s.subgrade_k = 90e6;
+    s.subgrade_c = 20e3;
+    t.supports.assign(t.sleepers, s);
+    const fem::TrackModel m(t);
+    const int n = m.dofs();
+    const fem::BlockOperator M(m, fem::Matrix::M), C(m, fem::Matrix::C);
+    const fem::SumOperator MC(M, C);
+    REQUIRE(MC.uniform());
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -3, 5).array().cos();
+    const Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(n, -2, 7).array().sin();
+    auto product = [&](fem::simd::Isa isa) {
+        const fem::simd::Isa saved = fem::simd::current();
+        fem::simd::force(isa);
+        Eigen::VectorXd y = Eigen::VectorXd::Constant(n, std::nan(""));
+        MC.apply(x.data(), z.data(), y.data());
+        fem::simd::force(saved);
+        return y;
+    };
+    const Eigen::VectorXd avx2 = product(fem::simd::Isa::Avx2);
+    CHECK(avx2 == product(fem::simd::Isa::Baseline));
+    // And both equal the assembled matrices' product up to the order of the sums.
+    const auto sys = fem::assemble_sparse(m);
+    const Eigen::VectorXd ref = sys.M * x + sys.C * z;
+    CHECK((avx2 - ref).norm() <= 1e-12 * ref.norm()); // round-off of a few terms per row
 }
