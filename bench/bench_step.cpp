@@ -1,6 +1,7 @@
 // trackdyn's stepping benchmarks. Every figure is per step and per DOF, so that sizes compare;
 // baselines (the triangular-solve floor, the naive re-assemble-and-refactorise scheme) are measured
 // in the same run so that every claim is a ratio. Run: bench/run.sh (writes JSON).
+#include "fem/block_operator.hpp"
 #include "fem/track.hpp"
 #include "geometry/defects.hpp"
 #include "input/case_file.hpp"
@@ -143,6 +144,33 @@ void BM_FloorBandedStandard(benchmark::State& st) {
 // The SPIKE order: eight partitions' chains at once, one per SIMD lane (solver/banded_spike.hpp).
 void BM_FloorSpike(benchmark::State& st) {
     floor_banded(st, td::solver::BandedLDLT::Order::Spike);
+}
+
+// The right-hand side's products r = M x + C z alone (fem::SumOperator, one pass): range(1) = 1 on
+// the benchmarks' track of equal bays (the rail-seat kernel), 0 on the same track with one
+// sleeper's pad damping changed (the general path: the chain, then the link lists).
+void BM_ProductsMC(benchmark::State& st) {
+    auto spec = paper_track(sleepers_for(st.range(0)));
+    if (st.range(1) == 0) spec.supports[spec.sleepers / 2].pad_c *= 1.5;
+    const td::fem::TrackModel track(spec);
+    const td::fem::BlockOperator M(track, td::fem::Matrix::M), C(track, td::fem::Matrix::C);
+    const td::fem::SumOperator MC(M, C);
+    if (MC.uniform() != (st.range(1) != 0)) st.SkipWithError("unexpected operator path");
+    const int n = track.dofs();
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, -3, 5).array().cos();
+    const Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(n, -2, 7).array().sin();
+    Eigen::VectorXd y(n);
+    for (auto _ : st) {
+        if (MC.uniform()) {
+            MC.apply(x.data(), z.data(), y.data());
+        } else { // what Newmark::step does below blocked_from
+            M.apply(x.data(), y.data());
+            C.apply_add(z.data(), y.data());
+        }
+        benchmark::DoNotOptimize(y.data());
+        benchmark::ClobberMemory();
+    }
+    per_dof(st, n);
 }
 
 void BM_Assembly(benchmark::State& st) {
@@ -417,6 +445,14 @@ BENCHMARK(BM_Floor)->SIZES;
 BENCHMARK(BM_FloorBanded)->SIZES;
 BENCHMARK(BM_FloorBandedStandard)->SIZES;
 BENCHMARK(BM_FloorSpike)->SIZES;
+BENCHMARK(BM_ProductsMC)
+    ->Args({2000, 1})
+    ->Args({2000, 0})
+    ->Args({20000, 1})
+    ->Args({20000, 0})
+    ->Args({200000, 1})
+    ->Args({200000, 0})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Assembly)->SIZES;
 BENCHMARK(BM_Factorisation)->SIZES;
 #define STEP_SIZES(flush)                                                                          \
