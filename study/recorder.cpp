@@ -945,6 +945,22 @@ void Recorder::take_snapshot(const Instant& in) {
     r_.snapshots.push_back(std::move(sn));
 }
 
+namespace {
+// Sleeper j's envelope from the per-field arrays (in the order of RunResult::Env's fields).
+RunResult::Env envelope_at(const std::array<std::vector<double>, 8>& a, std::size_t j) {
+    RunResult::Env e;
+    e.pad_max = a[0][j];
+    e.pad_min = a[1][j];
+    e.bal_max = a[2][j];
+    e.bal_min = a[3][j];
+    e.w_max = a[4][j];
+    e.w_min = a[5][j];
+    e.M_max = a[6][j];
+    e.M_min = a[7][j];
+    return e;
+}
+} // namespace
+
 void Recorder::finish(const solver::State& st) {
     // Settled: at least one bay period of passed tests before the defect.
     const double bay = s_.track.spacing / s_.speed;
@@ -952,30 +968,10 @@ void Recorder::finish(const solver::State& st) {
                  r_.settling_check_end - r_.settling_time >= bay * (1 - 1e-9) &&
                  st.t >= r_.settling_check_end * (1 - 1e-12);
     r_.settling_distance = s_.speed * r_.settling_time;
-    for (std::size_t j = 0; j < r_.envelope.size(); ++j) {
-        auto& e = r_.envelope[j];
-        e.pad_max = env_[0][j];
-        e.pad_min = env_[1][j];
-        e.bal_max = env_[2][j];
-        e.bal_min = env_[3][j];
-        e.w_max = env_[4][j];
-        e.w_min = env_[5][j];
-        e.M_max = env_[6][j];
-        e.M_min = env_[7][j];
-    }
+    for (std::size_t j = 0; j < r_.envelope.size(); ++j) r_.envelope[j] = envelope_at(env_, j);
     if (!r_.settled) { // not settled before the defect: the maxima of the whole run
-        for (std::size_t j = 0; j < r_.envelope.size(); ++j) {
-            RunResult::Env b;
-            b.pad_max = env_before_[0][j];
-            b.pad_min = env_before_[1][j];
-            b.bal_max = env_before_[2][j];
-            b.bal_min = env_before_[3][j];
-            b.w_max = env_before_[4][j];
-            b.w_min = env_before_[5][j];
-            b.M_max = env_before_[6][j];
-            b.M_min = env_before_[7][j];
-            merge(r_.envelope[j], b);
-        }
+        for (std::size_t j = 0; j < r_.envelope.size(); ++j)
+            merge(r_.envelope[j], envelope_at(env_before_, j));
         r_.F_max = fmax_all_;
         r_.F_min = fmin_all_;
         r_.w_wheel_max = w_wheel_all_;
