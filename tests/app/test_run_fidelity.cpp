@@ -115,10 +115,11 @@ TEST_CASE("run: near the critical speed the maxima are taken after the start has
 }
 
 TEST_CASE("run: tension in pad and ballast is a warning with its size and place", "[app][run]") {
-    // The paper's case: behind the dip the rail lifts the pads and sleepers beyond the dead load
-    // (the model carries no gravity on the track).
+    // The paper's case without its clamp: behind the dip the rail lifts the pads and sleepers
+    // beyond the dead load (the model carries no gravity on the track).
     const fs::path d = temp_path("tension");
-    const auto r = run_trackdyn("run cases/paper_dynamic.ini --out " + d.string());
+    const auto r =
+        run_trackdyn("run cases/paper_dynamic.ini --unset pad.clamping_force --out " + d.string());
     REQUIRE(r.code == 0);
     const auto j = read_json(d / "summary.json");
     const Csv env(d / "envelope.csv");
@@ -144,9 +145,11 @@ TEST_CASE("run: a linear pad's clamping force is the pad-tension warning's thres
     // Without pad.clamping_force the paper's case warns of pad tension beyond the dead load (the
     // test above); its size T comes from the envelope. A clamp of T / 2 is still exceeded (T / 2
     // + the rail's dead load over a bay, 0.35 kN, stays below T while T > 0.7 kN: required
-    // below), a clamp of T is not; the ballast's warning does not depend on the clamp.
+    // below), a clamp of T is not; the ballast's warning does not depend on the clamp. The
+    // bundled case's own clamp, 20 kN, is not exceeded either.
     const fs::path d = temp_path("clamp0");
-    const auto r = run_trackdyn("run cases/paper_dynamic.ini --out " + d.string());
+    const auto r =
+        run_trackdyn("run cases/paper_dynamic.ini --unset pad.clamping_force --out " + d.string());
     REQUIRE(r.code == 0);
     const auto j0 = read_json(d / "summary.json");
     const Csv env(d / "envelope.csv");
@@ -171,6 +174,8 @@ TEST_CASE("run: a linear pad's clamping force is the pad-tension warning's thres
     const auto jf = summary_of(std::string("run cases/paper_dynamic.ini") + full, "clampf");
     CHECK(warning_with(jf, "rail pad in tension").empty());
     CHECK(!warning_with(jf, "ballast in tension").empty());
+    const auto jc = summary_of("run cases/paper_dynamic.ini", "clampc");
+    CHECK(warning_with(jc, "rail pad in tension").empty());
     // The clamp changes the warning only: the linear model's answer is the same.
     CHECK(jf["contact_force_max_N"].get<double>() == j0["contact_force_max_N"].get<double>());
     CHECK(jf["rail_seat_force_max_N"].get<double>() == j0["rail_seat_force_max_N"].get<double>());
