@@ -339,8 +339,8 @@ void SumOperator::find_period(const std::vector<int>& node_of_row) {
         if (ok) period = p;
     }
     if (period == 0) return;
-    // The rail-seat pattern (a sleeper under the period's first node; the track of the
-    // benchmarks and the bundled cases): the period's other nodes have no links; the first has
+    // The rail-seat pattern (a sleeper under the period's first node, as on the benchmarks' and
+    // the paper's NBS track): the period's other nodes have no links; the first has
     // one off-chain row d + o, A's 1x1 block there, B's link from d to it and B's 1x1 block there.
     for (int c = 1; c < period; ++c)
         if (s_off[c + 1] != s_off[c] || s_a2[c + 1] != s_a2[c] || s_a1[c + 1] != s_a1[c] ||

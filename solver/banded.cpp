@@ -91,7 +91,7 @@ void BandedLDLT::compute(const Eigen::SparseMatrix<double>& A, Order order) {
     }
     // Twisted: top rows [0, m), middle [m, m+p), bottom [m+p, n) (nb = n-m-p rows, nb - m is 0
     // or 1). The top chain and the middle rows' coupling to it are the first m+p rows of the
-    // standard factor of the leading block A[0, m+p); the bottom likewise from the trailing block
+    // standard factor of the first block A[0, m+p); the bottom likewise from the trailing block
     // A[m, n) in reversed order. The middle block's own matrix is what is left of A_ss after both
     // eliminations (its Schur complement), factorised densely.
     const int m = (n - p) / 2, nb = n - p - m;

@@ -46,7 +46,7 @@ struct RunSetup {
     // state, which `track` holds) and the zone; null otherwise (docs/dynamics.md).
     std::shared_ptr<const solver::NonlinearPads> pads;
     // A linear pad's pad.clamping_force [N]: the tension a rail seat takes, beyond the rail's
-    // dead load, before it opens (the pad-tension warning); null when the case does not give it.
+    // dead load, before it opens (the pad-tension warning); empty when the case does not give it.
     std::optional<double> pad_clamp;
 };
 // Validates the case for a dynamic run and derives everything (track length, run length, time

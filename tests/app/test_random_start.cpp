@@ -62,6 +62,7 @@ TEST_CASE("the paper's case: its start transient decays inside the 4 m lead-in",
     // load, so the maxima of the two lead-ins agree to that (measured 1e-4).
     const double f4 = s4["contact_force_max_N"].get<double>();
     const double f12 = s12["contact_force_max_N"].get<double>();
-    CHECK(std::abs(f4 - f12) < 1e-3 * 112.5e3);
+    const double P0 = s4["static_wheel_loads_N"][0].get<double>();
+    CHECK(std::abs(f4 - f12) < 1e-3 * P0);
     std::filesystem::remove_all(out);
 }
